@@ -4,6 +4,7 @@
 //   build/bench/tl_micro_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -77,10 +78,10 @@ void BM_ControllerTick(benchmark::State& st) {
 BENCHMARK(BM_ControllerTick);
 
 void BM_PlantStep(benchmark::State& st, const char* plant) {
-  // Coasting at 24 m/s: a run this long never reaches a stop.
+  // Cruising at 24 m/s (the drive torque of kCruise below holds the speed).
   const tl::Scenario sc = paper({std::string("sim.plant=") + plant});
   auto p = tl::make_plant(sc);
-  const std::vector<tl::WheelActuation> act(p->state().wheels.size(), tl::WheelActuation{0.0, 0.0});
+  const std::vector<tl::WheelActuation> act(p->state().wheels.size(), tl::WheelActuation{0.0, 84.2});
   for (auto _ : st) {
     p->step(act, 0.0, sc.sim.dt);
     benchmark::DoNotOptimize(p->state().x);
@@ -88,6 +89,7 @@ void BM_PlantStep(benchmark::State& st, const char* plant) {
   st.counters["x_real_time"] = benchmark::Counter(static_cast<double>(st.iterations()) * sc.sim.dt, benchmark::Counter::kIsRate);
 }
 BENCHMARK_CAPTURE(BM_PlantStep, bullet, "bullet");
+BENCHMARK_CAPTURE(BM_PlantStep, bullet_hinge, "bullet_hinge");
 BENCHMARK_CAPTURE(BM_PlantStep, ode, "ode");
 
 // The car (scenarios/car/straight-dry-abs.yaml, 100 km/h): four wheel bodies, combined-slip tires, brake torques held.
@@ -103,9 +105,23 @@ void BM_CarPlantStep(benchmark::State& st) {
 }
 BENCHMARK(BM_CarPlantStep);
 
+// Cruising at 24 m/s for as long as the benchmark runs: the drive torque 84.2 N m
+// balances the paper plant's resistances there, r (2 F_rr + F_air) = 0.3 (2 x 53.9
+// + 172.8) N m (the paper's rolling-resistance form charges F_rr twice), so every
+// tick is a rolling one. (Coasting instead slows to rest within minutes of
+// simulated time, and a benchmark then times a car at rest whose speed decays
+// through denormal numbers.)
+const std::vector<std::string> kCruise = {"sim.duration=1e6", "driver.brake_torque=0", "driver.drive_torque=84.2",
+                                          "expect={}"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
 // The whole tick of Simulation::step (driver, controller, plant, metrics), no CSV.
 void BM_SimulationStep(benchmark::State& st, const char* plant) {
-  const tl::Scenario sc = paper({std::string("sim.plant=") + plant, "sim.duration=1e6", "driver.brake_torque=0", "expect={}"});
+  const tl::Scenario sc = paper(with(kCruise, {std::string("sim.plant=") + plant}));
   tl::Simulation sim(sc, nullptr);
   for (auto _ : st) {
     sim.step();
@@ -114,7 +130,41 @@ void BM_SimulationStep(benchmark::State& st, const char* plant) {
   st.counters["x_real_time"] = benchmark::Counter(static_cast<double>(st.iterations()) * sc.sim.dt, benchmark::Counter::kIsRate);
 }
 BENCHMARK_CAPTURE(BM_SimulationStep, bullet, "bullet");
+BENCHMARK_CAPTURE(BM_SimulationStep, bullet_hinge, "bullet_hinge");
 BENCHMARK_CAPTURE(BM_SimulationStep, ode, "ode");
+
+// The same tick with the CSV written to a file (/dev/null: the formatting and the
+// stream, not the disk), a row every 1 / rate s (1000 Hz: every 1 ms step).
+void BM_SimulationStepCsv(benchmark::State& st) {
+  const tl::Scenario sc = paper(with(kCruise, {"sim.output_rate=" + std::to_string(st.range(0))}));
+  std::ofstream csv("/dev/null", std::ios::binary);
+  tl::Simulation sim(sc, &csv);
+  for (auto _ : st) {
+    sim.step();
+    benchmark::DoNotOptimize(sim.t());
+  }
+  st.counters["x_real_time"] = benchmark::Counter(static_cast<double>(st.iterations()) * sc.sim.dt, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SimulationStepCsv)->Arg(1000)->Arg(100)->ArgNames({"rate_hz"});
+
+// The paper's manoeuvre (scenarios/paper/elhadri-braking.yaml, 4 s, the law active
+// from 1.1 s to 3.6 s), whole runs: simulation set-up, every tick, the metrics and
+// the CSV (rate_hz 0: none) into /dev/null; the scenario file is parsed once
+// outside the loop (the process start and YAML parse, ~10 ms, are in whole_run.sh).
+void BM_PaperRun(benchmark::State& st) {
+  const long rate = st.range(0);
+  const tl::Scenario sc = rate > 0 ? paper({"sim.output_rate=" + std::to_string(rate)}) : paper();
+  std::ofstream csv("/dev/null", std::ios::binary);
+  double simulated = 0.0;
+  for (auto _ : st) {
+    tl::Simulation sim(sc, rate > 0 ? &csv : nullptr);
+    sim.run();
+    simulated += sim.t();
+    benchmark::DoNotOptimize(sim.t());
+  }
+  st.counters["x_real_time"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PaperRun)->Arg(0)->Arg(1000)->Arg(100)->ArgNames({"rate_hz"});
 
 }  // namespace
 

@@ -26,6 +26,8 @@ AdaptiveSmc::AdaptiveSmc(const AdaptiveSmcParams& p) : p_(p) {
   hat_.c2 *= f;
   hat_.viscous_friction *= f;
   beta_ = std::max(f, 1.0 / f);
+  beta3_ = std::pow(beta_, 3);
+  beta4_ = std::pow(beta_, 4);
   reset();
 }
 
@@ -65,10 +67,10 @@ SmcTerms AdaptiveSmc::terms(const WheelMeasurement& m, Phase phase, double s_d) 
     pi_terms[n][0] = (h.viscous_friction / h.wheel_inertia) * vw; pi_terms[n++][1] = b * b;
     pi_terms[n][0] = -(1.0 - s_d) * h.c1 * g;                     pi_terms[n++][1] = b;
     pi_terms[n][0] = -(1.0 - s_d) * h.c2 * v * v * g;             pi_terms[n++][1] = b;
-    pi_terms[n][0] = r2_over_i * eta * fz;                        pi_terms[n++][1] = std::pow(b, 4);
+    pi_terms[n][0] = r2_over_i * eta * fz;                        pi_terms[n++][1] = beta4_;
     pi_terms[n][0] = -(1.0 - s_d) / h.mass * h.air_drag * v * v;  pi_terms[n++][1] = b * b;
     t.pi_hat = -r_over_i * torque_hat;
-    t.Pi = std::abs(t.pi_hat) * (std::pow(b, 3) - 1.0);
+    t.Pi = std::abs(t.pi_hat) * (beta3_ - 1.0);
     phi_known = (1.0 - s_d) / h.mass * fx0;
     phi_uncertain = r2_over_i * fx0;
     t.b_hat = r_over_i;
@@ -78,7 +80,7 @@ SmcTerms AdaptiveSmc::terms(const WheelMeasurement& m, Phase phase, double s_d) 
     pi_terms[n][0] = k * (h.viscous_friction / h.wheel_inertia) * vw; pi_terms[n++][1] = b * b;
     pi_terms[n][0] = -h.c1 * g;                                      pi_terms[n++][1] = b;
     pi_terms[n][0] = -h.c2 * v * v * g;                              pi_terms[n++][1] = b;
-    pi_terms[n][0] = k * r2_over_i * eta * fz;                       pi_terms[n++][1] = std::pow(b, 4);
+    pi_terms[n][0] = k * r2_over_i * eta * fz;                       pi_terms[n++][1] = beta4_;
     pi_terms[n][0] = -h.air_drag * v * v / h.mass;                   pi_terms[n++][1] = b * b;
     t.pi_hat = 0.0;
     t.Pi = 0.0;
@@ -93,7 +95,7 @@ SmcTerms AdaptiveSmc::terms(const WheelMeasurement& m, Phase phase, double s_d) 
   // phi = (1 - s_d) g f(s) + (r^2 M / I) g f(s): the first part carries no
   // uncertain parameter once F_z = M g is written out.
   t.phi_hat = phi_known + phi_uncertain;
-  t.Phi = std::abs(phi_uncertain) * (std::pow(b, 4) - 1.0);
+  t.Phi = std::abs(phi_uncertain) * (beta4_ - 1.0);
   t.beta_b = b * b;  // b = r/I (times a known factor)
   t.K20 = t.beta_b * t.Pi + (t.beta_b - 1.0) * std::abs(st_.mu_hat * t.phi_hat + t.pi_hat) +
           t.beta_b * p_.mu_max * t.Phi;  // eq. (20)
@@ -130,8 +132,11 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
   st_.mu_hat = std::clamp(st_.mu_hat + dt * t.phi_hat * t.x / p_.lambda, p_.mu_min, p_.mu_max);
 
   if (p_.smoothing == Smoothing::LowPass) {
-    const double a = 1.0 - std::exp(-2.0 * std::numbers::pi * p_.filter_cutoff * dt);
-    st_.u_filtered += a * (u - st_.u_filtered);
+    if (dt != filter_dt_) {  // the tick length is fixed in a run: the gain is computed once
+      filter_dt_ = dt;
+      filter_a_ = 1.0 - std::exp(-2.0 * std::numbers::pi * p_.filter_cutoff * dt);
+    }
+    st_.u_filtered += filter_a_ * (u - st_.u_filtered);
   } else {
     st_.u_filtered = u;
   }

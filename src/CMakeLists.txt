@@ -9,6 +9,7 @@ add_library(tl_core
   plant_car.cpp
   metrics.cpp
   simulation.cpp
+  csv_writer.cpp
   driver.cpp
   adhesion.cpp
   output.cpp

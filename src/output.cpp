@@ -172,6 +172,7 @@ RunResult DirRun::finish() {
     for (const auto& c : r.checks)
       if (!c.pass) r.status = RunStatus::ExpectationFailed;
   }
+  sim_->finish_output();
   if (file_) file_->commit();
   write_file_atomic((fs::path(dir_) / "summary.json").string(), summary_json(sim_->scenario(), r));
   return r;

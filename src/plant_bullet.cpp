@@ -1,6 +1,21 @@
-// The quarter car on Bullet: a chassis body and a wheel rigid body joined by a
-// revolute joint (btHingeConstraint about the axle, +y). The chassis moves in x
-// and z, the wheel in x and z and spins about y; the road is a static plane.
+// The quarter car on Bullet, two formulations of the same mechanism.
+//
+// `bullet` (the default, reduced coordinates): the mechanism has three degrees of
+// freedom (x, z of the car and the wheel's spin about the axle), so it is one
+// rigid body: the wheel, carrying the whole mass M in translation (chassis and
+// wheel move together in x and z) and its spin inertia J about +y. The chassis
+// pose follows from it (hub_offset above the hub, no pitch). Nothing needs a
+// joint solve: each tick the body's own integrator runs (btRigidBody::
+// integrateVelocities, predictIntegratedTransform, proceedToTransform: what
+// btSimpleDynamicsWorld does for a body without contacts), semi-implicit Euler
+// as before. The brake and drive torques act on the wheel; their reactions on
+// the chassis are carried by the no-pitch condition, as in the hinge model.
+//
+// `bullet_hinge` (the cross-check): a chassis body and a wheel rigid body joined
+// by a revolute joint (btHingeConstraint about the axle, +y). The chassis moves
+// in x and z, the wheel in x and z and spins about y; the road is a static plane.
+// Both formulations agree with each other and with the ODE plant
+// (tests/src/quarter_car_test.cpp).
 // Bullet generates no contacts between the car and the road: the tire is a
 // force element. Each physics tick, before Bullet integrates:
 //   1. ray cast from the hub onto the road: contact point and tire deflection,
@@ -24,6 +39,36 @@ namespace {
 
 constexpr int kGroupRoad = 1;
 constexpr int kGroupCar = 2;
+
+// The state both formulations report: the car at (x, z) with speed v, the wheel
+// spinning at omega with its hub at `hub`.
+void set_state(PlantState& s, const QuarterCarParams& p, const ContactState& ts, double x, double z, double v,
+               double omega, const btVector3& hub) {
+  s.x = x;
+  s.z = z;
+  s.v = v;
+  auto& w = s.wheels[0];
+  w.omega = omega;
+  w.speed = p.radius * w.omega;
+  w.ground_speed = s.v;
+  w.slip = kinematic_slip(s.v, w.speed);
+  w.transient_slip = ts.transient.slip;
+  w.position = {hub.x(), hub.y(), hub.z()};
+}
+
+// After a tick of dt: the time, the acceleration over it and the tick's forces.
+void record_tick(PlantState& s, const ContactForces& f, double fz, double mu, double v_before, double dt) {
+  s.t += dt;
+  s.a = (s.v - v_before) / dt;
+  s.air_drag = f.f_air;
+  auto& w = s.wheels[0];
+  w.spin_angle += w.omega * dt;
+  w.fx = f.fx;
+  w.fz = fz;
+  w.mu = mu;
+  w.brake_torque = f.brake;
+  w.rolling_resistance = f.f_rr;
+}
 
 // The quarter car's world. The car collides with nothing (the tire is a force
 // element found by a ray cast), so a tick needs none of Bullet's collision
@@ -56,13 +101,114 @@ class LeanWorld final : public btDiscreteDynamicsWorld {
   btTypedConstraint* joint_ = nullptr;
 };
 
+// Reduced coordinates: one body (see the top of the file).
+class ReducedQuarterCar final : public Plant {
+ public:
+  explicit ReducedQuarterCar(const Scenario& sc);
+  const PlantState& state() const override { return s_; }
+  void step(std::span<const WheelActuation> act, double steer, double dt) override;
+  std::string name() const override { return "bullet"; }
+
+ private:
+  void read_state();
+
+  QuarterCarParams p_;
+  Road road_;
+  ContactState ts_;
+  PlantState s_;
+  double hub_offset_ = 0.3;  // chassis centre of mass above the hub, m (the pose only)
+  btStaticPlaneShape road_shape_{btVector3(0, 0, 1), 0};
+  btCylinderShape wheel_shape_{btVector3(0.3, 0.1, 0.3)};
+  std::unique_ptr<btRigidBody> wheel_;
+};
+
+ReducedQuarterCar::ReducedQuarterCar(const Scenario& sc) : p_(quarter_car_params(sc)), road_(sc.road) {
+  s_.wheels.resize(1);
+  const double r = p_.radius;
+  const double fz0 = p_.mass * p_.gravity;
+  const double hub_z = r - fz0 / p_.kz;  // static deflection: F_z = M g at rest
+  wheel_shape_ = btCylinderShape(btVector3(r, 0.1, r));  // axis along y
+  // Translation carries M; the spin axis carries J. The other two axes never
+  // turn (angular factor), their inertia only has to be positive.
+  const double i_axle = p_.inertia;
+  const btVector3 inertia(0.5 * i_axle, i_axle, 0.5 * i_axle);
+  btTransform tw = btTransform::getIdentity();
+  tw.setOrigin(btVector3(0, 0, hub_z));
+  btRigidBody::btRigidBodyConstructionInfo wi(p_.mass, nullptr, &wheel_shape_, inertia);
+  wi.m_startWorldTransform = tw;
+  wheel_ = std::make_unique<btRigidBody>(wi);
+  wheel_->setLinearFactor(btVector3(1, 0, 1));
+  wheel_->setAngularFactor(btVector3(0, 1, 0));
+  wheel_->setDamping(0, 0);
+  wheel_->setGravity(btVector3(0, 0, -p_.gravity));
+  wheel_->setLinearVelocity(btVector3(sc.initial_speed, 0, 0));
+  wheel_->setAngularVelocity(btVector3(0, sc.initial_speed / r, 0));
+
+  s_.v = sc.initial_speed;
+  s_.wheels[0].fz = fz0;
+  s_.wheels[0].mu = road_.mu(0.0, 0.0);
+  read_state();
+}
+
+void ReducedQuarterCar::read_state() {
+  const btVector3& xw = wheel_->getCenterOfMassPosition();
+  set_state(s_, p_, ts_, xw.x(), xw.z() + hub_offset_, wheel_->getLinearVelocity().x(), wheel_->getAngularVelocity().y(), xw);
+}
+
+void ReducedQuarterCar::step(std::span<const WheelActuation> acts, double /*steer*/, double dt) {
+  const WheelActuation& act = acts[0];
+  const btVector3 hub = wheel_->getCenterOfMassPosition();
+  const btVector3 hub_vel = wheel_->getLinearVelocity();
+  const double omega = wheel_->getAngularVelocity().y();
+  const double r = p_.radius;
+
+  // 1-2. Contact and normal load: the ray from the hub along -z, r + 0.5 long,
+  // against the road plane n.x = d in closed form (the plane is the road).
+  const btVector3& normal = road_shape_.getPlaneNormal();
+  const double height = normal.dot(hub) - road_shape_.getPlaneConstant();  // hub above the plane, m
+  const double along = normal.z() > 0.0 ? height / normal.z() : -1.0;       // ray length to the plane, m
+  double fz = 0.0;
+  btVector3 contact = hub - btVector3(0, 0, r);
+  if (along >= 0.0 && along <= r + 0.5) {
+    contact = hub - btVector3(0, 0, along);
+    const double deflection = r - height;
+    const double rate = -hub_vel.dot(normal);  // compression rate, m/s
+    if (deflection > 0.0) fz = std::max(0.0, p_.kz * deflection + p_.cz * rate);
+  }
+
+  // 3. Tire, rolling resistance, drag, brake.
+  const double mu = road_.mu(s_.t, contact.x());
+  const ContactForces f = force_element(p_, ts_, hub_vel.x(), omega, fz, mu, act.brake_torque, act.drive_torque, dt);
+
+  // 4. Apply. F_x at the effective rolling radius below the hub gives the wheel
+  // the moment -r F_x about +y through the geometry.
+  const btVector3 patch_rel = -normal * r;
+  wheel_->applyForce(btVector3(f.fx, 0, 0), patch_rel);
+  wheel_->applyCentralForce(normal * fz + btVector3(-f.f_rr_vehicle - f.f_air, 0, 0));
+  const double wheel_torque = act.drive_torque - p_.viscous * omega - r * f.f_rr + f.brake;
+  wheel_->applyTorque(btVector3(0, wheel_torque, 0));
+
+  // 5. Integrate: forces to velocities, velocities to the transform.
+  const double v_before = hub_vel.x();
+  wheel_->applyGravity();
+  wheel_->integrateVelocities(dt);
+  btTransform next;
+  wheel_->predictIntegratedTransform(dt, next);
+  wheel_->proceedToTransform(next);
+  wheel_->clearForces();
+
+  read_state();
+  record_tick(s_, f, fz, mu, v_before, dt);
+}
+
+// The hinge formulation (see the top of the file).
 class BulletQuarterCar final : public Plant {
  public:
   explicit BulletQuarterCar(const Scenario& sc);
   ~BulletQuarterCar() override;
   const PlantState& state() const override { return s_; }
   void step(std::span<const WheelActuation> act, double steer, double dt) override;
-  std::string name() const override { return "bullet"; }
+  std::string name() const override { return "bullet_hinge"; }
 
  private:
   void read_state();
@@ -145,17 +291,8 @@ BulletQuarterCar::~BulletQuarterCar() {
 
 void BulletQuarterCar::read_state() {
   const btVector3 xc = chassis_->getCenterOfMassPosition();
-  const btVector3 xw = wheel_->getCenterOfMassPosition();
-  s_.x = xc.x();
-  s_.z = xc.z();
-  s_.v = chassis_->getLinearVelocity().x();
-  auto& w = s_.wheels[0];
-  w.omega = wheel_->getAngularVelocity().y();
-  w.speed = p_.radius * w.omega;
-  w.ground_speed = s_.v;
-  w.slip = kinematic_slip(s_.v, w.speed);
-  w.transient_slip = ts_.transient.slip;
-  w.position = {xw.x(), xw.y(), xw.z()};
+  set_state(s_, p_, ts_, xc.x(), xc.z(), chassis_->getLinearVelocity().x(), wheel_->getAngularVelocity().y(),
+            wheel_->getCenterOfMassPosition());
 }
 
 void BulletQuarterCar::step(std::span<const WheelActuation> acts, double /*steer*/, double dt) {
@@ -204,21 +341,15 @@ void BulletQuarterCar::step(std::span<const WheelActuation> acts, double /*steer
   const double v_before = chassis_->getLinearVelocity().x();
   world_.stepSimulation(dt, 0);
 
-  s_.t += dt;
   read_state();
-  s_.a = (s_.v - v_before) / dt;
-  s_.air_drag = f.f_air;
-  auto& w = s_.wheels[0];
-  w.spin_angle += w.omega * dt;
-  w.fx = f.fx;
-  w.fz = fz;
-  w.mu = mu;
-  w.brake_torque = f.brake;
-  w.rolling_resistance = f.f_rr;
+  record_tick(s_, f, fz, mu, v_before, dt);
 }
 
 }  // namespace
 
-std::unique_ptr<Plant> make_bullet_quarter_car(const Scenario& sc) { return std::make_unique<BulletQuarterCar>(sc); }
+std::unique_ptr<Plant> make_bullet_quarter_car(const Scenario& sc) {
+  if (sc.sim.plant == "bullet_hinge") return std::make_unique<BulletQuarterCar>(sc);
+  return std::make_unique<ReducedQuarterCar>(sc);
+}
 
 }  // namespace tl

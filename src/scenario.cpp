@@ -628,9 +628,11 @@ Scenario load_scenario_text(const std::string& text, const std::string& file, co
     const YAML::Node s = r.required(root, "", "sim");
     r.map(s, "sim", {"plant", "dt", "duration", "stop_speed", "run_after_stop", "output_rate"});
     auto& sim = sc.sim;
-    if (s["plant"]) sim.plant = r.choice(s["plant"], "sim.plant", {"bullet", "ode"});
+    if (s["plant"]) sim.plant = r.choice(s["plant"], "sim.plant", {"bullet", "bullet_hinge", "ode"});
     if (sim.plant == "ode" && sc.vehicle.model == "car")
       r.fail(s["plant"], "sim.plant", "'sim.plant: ode' is the quarter car's reference plant (eqs. 1-2); the car runs on bullet");
+    if (sim.plant == "bullet_hinge" && sc.vehicle.model == "car")
+      r.fail(s["plant"], "sim.plant", "'sim.plant: bullet_hinge' is a quarter-car formulation; the car runs on bullet");
     if (s["dt"]) sim.dt = r.positive(s["dt"], "sim.dt");
     if (sim.dt > 0.01) r.fail(s["dt"], "sim.dt", "'sim.dt' must be at most 0.01 s (the tire and brake dynamics need a step of milliseconds)");
     sim.duration = r.positive(r.required(s, "sim", "duration"), "sim.duration");

@@ -1,6 +1,7 @@
 #include "tractionlab/simulation.hpp"
 
-#include <charconv>
+#include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "tractionlab/controllers/adaptive_smc.hpp"
@@ -9,12 +10,6 @@
 
 namespace tl {
 namespace {
-
-void put(std::string& line, double v) {
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form: exact and deterministic
-  line.append(buf, r.ptr);
-}
 
 long steps_per(double period, double dt) { return std::max(1L, std::lround(period / dt)); }
 
@@ -61,6 +56,7 @@ Simulation::Simulation(const Scenario& sc, std::ostream* csv)
   }
   if (csv_) {
     write_header();
+    writer_ = std::make_unique<CsvRowWriter>(*csv_, columns_);
     write_row();
   }
 }
@@ -77,15 +73,18 @@ void Simulation::write_header() {
       for (const char* c : kCarWheelColumns) h += ",w" + std::to_string(i) + "_" + c;
   }
   *csv_ << h << '\n';
+  columns_ = static_cast<std::size_t>(std::count(h.begin(), h.end(), ',')) + 1;
+}
+
+void Simulation::finish_output() {
+  if (writer_) writer_->finish();
 }
 
 void Simulation::write_row() {
   const PlantState& s = plant_->state();
-  line_.clear();
-  auto col = [&](double v) {
-    if (!line_.empty()) line_ += ',';
-    put(line_, v);
-  };
+  double* row = writer_->row();
+  std::size_t k = 0;
+  auto col = [&](double v) { row[k++] = v; };
   col(s.t);
   col(s.x);
   col(s.v);
@@ -125,8 +124,8 @@ void Simulation::write_row() {
       col(w.steer);
     }
   }
-  line_ += '\n';
-  *csv_ << line_;
+  assert(k == columns_);
+  writer_->commit();
 }
 
 void Simulation::step() {
@@ -136,7 +135,7 @@ void Simulation::step() {
   const double t = s.t;
   const std::size_t n = s.wheels.size();
   // Driver, then sense and control (every control tick; the command holds in between).
-  demand_ = driver_.demand(t, s, dt);
+  driver_.demand(t, s, dt, demand_);
   if (step_ % control_every_ == 0) {
     for (std::size_t i = 0; i < n; ++i) {
       ctrl::WheelMeasurement m;
@@ -181,6 +180,7 @@ void Simulation::step() {
     status_ = RunStatus::NonFinite;
     message_ = "the state became non-finite at t = " + std::to_string(ns.t) + " s (position, speed, wheel spin or tire force)";
     done_ = true;
+    finish_output();
     return;
   }
   sample_.t = ns.t;
@@ -209,7 +209,10 @@ void Simulation::step() {
 
   const bool last = step_ >= n_steps_ || (end_step_ && step_ >= *end_step_);
   if (csv_ && (step_ % output_every_ == 0 || last)) write_row();
-  if (last) done_ = true;
+  if (last) {
+    done_ = true;
+    finish_output();
+  }
 }
 
 void Simulation::run() {

@@ -12,10 +12,17 @@ add_executable(tl_tests
   src/quarter_car_test.cpp
   src/simulation_test.cpp
   src/car_test.cpp
+  src/csv_writer_test.cpp
 )
 target_link_libraries(tl_tests PRIVATE tl_core tl_tire tl_controllers GTest::gtest_main tl_warnings)
 target_compile_definitions(tl_tests PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tl_tests DISCOVERY_TIMEOUT 60)
+
+# No allocation per step: its own executable (it counts every operator new).
+add_executable(tl_alloc_test src/alloc_test.cpp)
+target_link_libraries(tl_alloc_test PRIVATE tl_core GTest::gtest_main tl_warnings)
+target_compile_definitions(tl_alloc_test PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(tl_alloc_test DISCOVERY_TIMEOUT 60)
 
 # The CLI's contract: exit codes, messages naming FILE:LINE:COL, nothing written on bad input.
 add_test(NAME cli/bad_input COMMAND ${CMAKE_COMMAND}

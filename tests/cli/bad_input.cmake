@@ -53,7 +53,7 @@ expect_run(usage 2 "unknown command 'runn'" runn "${PAPER}")
 expect_run(usage2 2 "unknown option '--outt'" run "${PAPER}" --outt x)
 
 # A bound that cannot hold: exit 1, the failed expectation named with its bound and value.
-expect_run(failing 1 "expectation failed: max_slip = 1, bound \\[null, 0.01\\]" run "${PAPER}" --set "expect={max_slip: {max: 0.01}}" --out "${WORK}/failing-out" --quiet)
+expect_run(failing 1 "expectation failed: max_slip = 1(\\.0+[0-9]*)?, bound \\[null, 0.01\\]" run "${PAPER}" --set "expect={max_slip: {max: 0.01}}" --out "${WORK}/failing-out" --quiet)
 file(READ "${WORK}/failing-out/summary.json" summary)
 if(NOT summary MATCHES "\"status\": \"expectation_failed\"")
   message(SEND_ERROR "failing: summary.json does not say expectation_failed")

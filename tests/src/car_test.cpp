@@ -205,6 +205,13 @@ TEST(Car, BadCarInputIsNamed) {
   std::string no_lat = ok;
   no_lat.replace(no_lat.find("  lateral:"), no_lat.find('\n', no_lat.find("  lateral:")) - no_lat.find("  lateral:") + 1, "");
   EXPECT_NE(err(no_lat).find("missing required key 'lateral' in 'tire'"), std::string::npos) << err(no_lat);
+  // The quarter car's other plants are refused for the car, with the key's place.
+  for (const char* plant : {"ode", "bullet_hinge"}) {
+    const std::string e = err(car_yaml(std::string("road: {mu: 1.0}\ninitial: {speed: 0}\ndriver: {brake_pedal: 0}\nsim: {duration: 1, plant: ") +
+                                       plant + "}\n"));
+    EXPECT_NE(e.find("the car runs on bullet"), std::string::npos) << plant << ": " << e;
+    EXPECT_NE(e.find("car.yaml:"), std::string::npos) << e;
+  }
 }
 
 }  // namespace

@@ -78,6 +78,7 @@ void check_locked_decel(const std::string& plant) {
 
 TEST(QuarterCar, LockedWheelDecelerationMatchesTheAnalyticValueOde) { check_locked_decel("ode"); }
 TEST(QuarterCar, LockedWheelDecelerationMatchesTheAnalyticValueBullet) { check_locked_decel("bullet"); }
+TEST(QuarterCar, LockedWheelDecelerationMatchesTheAnalyticValueBulletHinge) { check_locked_decel("bullet_hinge"); }
 
 TEST(QuarterCar, BulletStaticLoadIsMgAndNothingMovesAtRest) {
   const Scenario sc = scenario({"initial.speed=0"});
@@ -100,7 +101,7 @@ double rolling_accel(double T, double v, double k) {
 }
 
 TEST(QuarterCar, FreeRollingWheelLosesRollingResistanceAndDrag) {
-  for (const char* plant : {"ode", "bullet"}) {
+  for (const char* plant : {"ode", "bullet", "bullet_hinge"}) {
     for (const char* form : {"paper", "moment"}) {
       const Scenario sc = scenario({std::string("sim.plant=") + plant, std::string("vehicle.rolling_resistance.form=") + form});
       auto p = make_plant(sc);
@@ -115,7 +116,7 @@ TEST(QuarterCar, FreeRollingWheelLosesRollingResistanceAndDrag) {
 
 TEST(QuarterCar, DriveTorqueAcceleratesThroughTheTire) {
   // Below the friction limit the tire carries the drive torque to the road.
-  for (const char* plant : {"ode", "bullet"}) {
+  for (const char* plant : {"ode", "bullet", "bullet_hinge"}) {
     const Scenario sc = scenario({std::string("sim.plant=") + plant, "initial.speed=10"});
     auto p = make_plant(sc);
     for (int i = 0; i < 1000; ++i) step1(*p, {0.0, 600.0});

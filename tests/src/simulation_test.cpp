@@ -57,11 +57,25 @@ TEST(PaperBraking, LongerRunStopsShorterWithAbs) {
 }
 
 TEST(PaperBraking, BulletAndOdePlantsAgreeOnTheStoppingDistance) {
-  const RunOut b = run("paper/elhadri-braking.yaml", {"sim.duration=8", "sim.plant=bullet"});
   const RunOut o = run("paper/elhadri-braking.yaml", {"sim.duration=8", "sim.plant=ode"});
-  const double db = metric(b, "stopping_distance_m"), dode = metric(o, "stopping_distance_m");
-  EXPECT_NEAR(db, dode, 0.01 * dode);
-  EXPECT_NEAR(metric(b, "slip_rms_error"), metric(o, "slip_rms_error"), 0.1 * metric(o, "slip_rms_error"));
+  const double dode = metric(o, "stopping_distance_m");
+  for (const char* plant : {"bullet", "bullet_hinge"}) {
+    const RunOut b = run("paper/elhadri-braking.yaml", {"sim.duration=8", std::string("sim.plant=") + plant});
+    const double db = metric(b, "stopping_distance_m");
+    EXPECT_NEAR(db, dode, 0.01 * dode) << plant;
+    EXPECT_NEAR(metric(b, "slip_rms_error"), metric(o, "slip_rms_error"), 0.1 * metric(o, "slip_rms_error")) << plant;
+  }
+}
+
+TEST(PaperBraking, ReducedAndHingeFormulationsAreTheSameMechanism) {
+  // One body (x, z, spin) and two bodies on a hinge with the pitch locked have the
+  // same three degrees of freedom and the same equations; what separates them is
+  // the hinge's iterative solve (its residual, ~1e-10 m/s per step): the stops must
+  // agree to a micrometre, far inside the 1 % the plants get against the ODE above.
+  const RunOut a = run("paper/elhadri-braking.yaml", {"sim.duration=8", "sim.plant=bullet"});
+  const RunOut h = run("paper/elhadri-braking.yaml", {"sim.duration=8", "sim.plant=bullet_hinge"});
+  EXPECT_NEAR(metric(a, "stopping_distance_m"), metric(h, "stopping_distance_m"), 1e-6);
+  EXPECT_NEAR(metric(a, "final_speed_mps"), metric(h, "final_speed_mps"), 1e-6);
 }
 
 TEST(PaperBraking, MuHatMovesTowardTheTrueMuAfterEachChange) {
@@ -99,7 +113,7 @@ TEST(PaperTraction, DrivenWheelHoldsItsSlipInsteadOfSpinning) {
 }
 
 TEST(Standstill, BothPlantsComeToRestWithoutChatterOrCreep) {
-  for (const char* plant : {"ode", "bullet"}) {
+  for (const char* plant : {"ode", "bullet", "bullet_hinge"}) {
     const RunOut r = run("standstill/brake-to-rest-hold.yaml", {std::string("sim.plant=") + plant});
     EXPECT_LT(metric(r, "rest_max_speed_mps"), 1e-3) << plant;
     EXPECT_LT(metric(r, "rest_creep_m"), 1e-3) << plant;
@@ -139,7 +153,9 @@ TEST(Expectations, FailingBoundFailsTheRun) {
   EXPECT_EQ(r.result.status, RunStatus::ExpectationFailed);
   ASSERT_EQ(r.result.checks.size(), 1u);
   EXPECT_FALSE(r.result.checks[0].pass);
-  const RunOut ok = run("paper/elhadri-braking.yaml", {"expect={max_slip: {max: 1.0}}"});
+  // A braked wheel's slip is at most 1 (locked); a brake holding it leaves a spin of
+  // the rounding's size (1e-16 rad/s), either sign: 1.01 is a bound that must hold.
+  const RunOut ok = run("paper/elhadri-braking.yaml", {"expect={max_slip: {max: 1.01}}"});
   EXPECT_EQ(ok.result.status, RunStatus::Ok);
 }
 

@@ -26,13 +26,18 @@ class Driver {
   explicit Driver(const Scenario& sc);
   /// Demands at time t (s) for the plant state s (closed-loop modes read it).
   DriverDemand demand(double t, const PlantState& s, double dt);
+  /// The same into d, reusing its storage (the simulation's per-step call: no allocation).
+  void demand(double t, const PlantState& s, double dt, DriverDemand& d);
   /// Distance of the car's CG from the closed-loop path (line: y - y_ref; circle:
   /// distance from the centre - R, positive outside), m; NaN without a path.
   double path_error(const PlantState& s) const;
 
  private:
+  enum class Steering { OpenLoop, HoldHeading, Line, Circle };
   const Scenario& sc_;
   int n_wheels_ = 1;
+  double front_share_ = 0.0;  // share of the engine torque on the front axle
+  Steering steering_ = Steering::OpenLoop;
 };
 
 }  // namespace tl

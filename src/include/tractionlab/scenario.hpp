@@ -114,7 +114,7 @@ struct ControllerSpec {
 };
 
 struct SimSpec {
-  std::string plant = "bullet";     ///< bullet | ode
+  std::string plant = "bullet";     ///< bullet (one body, reduced coordinates) | bullet_hinge (two bodies, hinge) | ode
   double dt = 0.001;                ///< physics step, s
   double duration = 4.0;            ///< s
   double stop_speed = 0.1;          ///< m/s: the run ends below it (after run_after_stop)

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tractionlab/csv_writer.hpp"
 #include "tractionlab/controllers/controller.hpp"
 #include "tractionlab/driver.hpp"
 #include "tractionlab/metrics.hpp"
@@ -38,10 +39,14 @@ std::unique_ptr<ctrl::WheelController> make_controller(const Scenario& sc, int w
 
 class Simulation {
  public:
-  /// csv may be null (no time series). The header is written at once.
+  /// csv may be null (no time series). The header is written at once; the rows
+  /// are written in chunks and are all in the stream once the run is done (or
+  /// after finish_output()).
   Simulation(const Scenario& sc, std::ostream* csv);
   bool done() const { return done_; }
   void step();
+  /// Put every row so far into the stream. Called by step() when the run ends.
+  void finish_output();
   /// Step until done.
   void run();
   RunResult result() const;
@@ -76,7 +81,8 @@ class Simulation {
   bool car_ = false;
   RunStatus status_ = RunStatus::Ok;
   std::string message_;
-  std::string line_;  // row buffer
+  std::unique_ptr<CsvRowWriter> writer_;
+  std::size_t columns_ = 0;
 };
 
 /// Compare metrics with the scenario's bounds.

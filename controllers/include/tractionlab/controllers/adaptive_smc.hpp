@@ -89,6 +89,8 @@ class AdaptiveSmc final : public WheelController {
   AdaptiveSmcParams p_;
   WheelModel hat_;  ///< p_.model scaled by (1 + model_error)
   double beta_ = 1.0;  ///< each parameter lies in [p_hat / beta, p_hat beta]
+  double beta3_ = 1.0, beta4_ = 1.0;  ///< std::pow(beta, 3), std::pow(beta, 4), once
+  double filter_dt_ = -1.0, filter_a_ = 0.0;  ///< the low-pass gain for the last tick length
   AdaptiveSmcState st_;
 };
 

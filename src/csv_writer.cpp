@@ -1,0 +1,49 @@
+#include "tractionlab/csv_writer.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cstring>
+
+namespace tl {
+namespace {
+
+constexpr std::size_t kChunkBytes = 32 * 1024;  // of doubles: 215 rows of the quarter car's 19 columns
+
+}  // namespace
+
+CsvRowWriter::CsvRowWriter(std::ostream& out, std::size_t columns)
+    : out_(out),
+      columns_(columns),
+      rows_per_chunk_(std::max<std::size_t>(1, kChunkBytes / (sizeof(double) * columns))),
+      chunk_(rows_per_chunk_ * columns_),
+      cache_(columns_) {
+  text_.reserve(rows_per_chunk_ * columns_ * 24);
+}
+
+void CsvRowWriter::flush() {
+  // Many columns hold their value for many rows (the reference slip, the road's
+  // friction, a held command, a phase flag): a value bitwise equal to the column's
+  // last one reuses its text instead of being formatted again (~400 instructions).
+  text_.clear();
+  const double* v = chunk_.data();
+  for (std::size_t r = 0; r < filled_; ++r) {
+    for (std::size_t k = 0; k < columns_; ++k) {
+      if (k) text_ += ',';
+      Cached& last = cache_[k];
+      std::uint64_t bits;
+      std::memcpy(&bits, v, sizeof bits);
+      if (bits != last.bits || last.len == 0) {
+        const auto res = std::to_chars(last.text, last.text + sizeof last.text, *v);  // shortest round-trip form: exact and deterministic
+        last.len = static_cast<unsigned char>(res.ptr - last.text);
+        last.bits = bits;
+      }
+      text_.append(last.text, last.len);
+      ++v;
+    }
+    text_ += '\n';
+  }
+  out_.write(text_.data(), static_cast<std::streamsize>(text_.size()));
+  filled_ = 0;
+}
+
+}  // namespace tl
