@@ -20,9 +20,11 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "plants.hpp"
+#include "tractionlab/car_fleet.hpp"
 #include "tractionlab/tire/combined.hpp"
 
 namespace tl {
@@ -47,34 +49,36 @@ struct CarWheel {
   double z_rel = 0.0, z_rel_rate = 0.0;
 };
 
-// The solver, recording what the island manager hands it on its first call: the
-// bodies and joints of the car's one island, in that order.
+// The solver, recording what the island manager hands it while recording (the
+// world's first step): the bodies and joints of each call, in that order.
 class IslandRecorder final : public btSequentialImpulseConstraintSolver {
  public:
+  struct Island {
+    std::vector<btCollisionObject*> bodies;
+    std::vector<btTypedConstraint*> joints;
+  };
   btScalar solveGroup(btCollisionObject** bodies, int n_bodies, btPersistentManifold** manifolds, int n_manifolds,
                       btTypedConstraint** joints, int n_joints, const btContactSolverInfo& info, btIDebugDraw* draw,
                       btDispatcher* dispatcher) override {
-    if (calls_++ == 0 && n_manifolds == 0) {
-      bodies_.assign(bodies, bodies + n_bodies);
-      joints_.assign(joints, joints + n_joints);
+    if (recording_) {
+      islands_.push_back({{bodies, bodies + n_bodies}, {joints, joints + n_joints}});
+      contacts_ += n_manifolds;
     }
     return btSequentialImpulseConstraintSolver::solveGroup(bodies, n_bodies, manifolds, n_manifolds, joints, n_joints,
                                                            info, draw, dispatcher);
   }
-  int calls() const { return calls_; }
-  std::vector<btCollisionObject*> bodies_;
-  std::vector<btTypedConstraint*> joints_;
-
- private:
-  int calls_ = 0;
+  bool recording_ = false;
+  int contacts_ = 0;
+  std::vector<Island> islands_;
 };
 
-// The car's world, lean after its first step, as the quarter car's (plant_bullet.cpp):
-// the car collides with nothing (tires are force elements, the ray is cast against
-// the road object directly), so no AABB update, broadphase, narrowphase, predictive
-// contacts or island building; the one island the first, full step found is handed
-// straight to the same solver with the same settings. Stays full if that step did
-// not see exactly one island without contacts.
+// The cars' world, lean after its first step, as the quarter car's (plant_bullet.cpp):
+// the cars collide with nothing (tires are force elements, the rays are cast against
+// each car's road object directly), so no AABB update, broadphase, narrowphase,
+// predictive contacts or island building; the islands the first, full step handed
+// the solver (one a car, or batches of them) are handed straight to the same solver
+// with the same settings, in the same order. Stays full if that step saw a contact
+// or did not account for every joint. Cars are added before the first step.
 class CarWorld final : public btDiscreteDynamicsWorld {
  public:
   CarWorld(btDispatcher* d, btBroadphaseInterface* b, IslandRecorder* s, btCollisionConfiguration* c)
@@ -92,31 +96,69 @@ class CarWorld final : public btDiscreteDynamicsWorld {
   }
   void solveConstraints(btContactSolverInfo& info) override {
     if (!lean_) {
-      const int before = recorder_->calls();
+      const bool first = !stepped_;
+      stepped_ = true;
+      recorder_->recording_ = first;
       btDiscreteDynamicsWorld::solveConstraints(info);
-      lean_ = before == 0 && recorder_->calls() == 1 && !recorder_->joints_.empty() &&
-              recorder_->joints_.size() == static_cast<std::size_t>(getNumConstraints());
+      recorder_->recording_ = false;
+      std::size_t joints = 0;
+      for (const auto& isl : recorder_->islands_) joints += isl.joints.size();
+      lean_ = first && recorder_->contacts_ == 0 && joints > 0 && joints == static_cast<std::size_t>(getNumConstraints());
       return;
     }
     m_constraintSolver->prepareSolve(getNumCollisionObjects(), 0);
-    m_constraintSolver->solveGroup(recorder_->bodies_.data(), static_cast<int>(recorder_->bodies_.size()), nullptr, 0,
-                                   recorder_->joints_.data(), static_cast<int>(recorder_->joints_.size()), info,
-                                   m_debugDrawer, m_dispatcher1);
+    for (auto& isl : recorder_->islands_)
+      m_constraintSolver->solveGroup(isl.bodies.data(), static_cast<int>(isl.bodies.size()), nullptr, 0, isl.joints.data(),
+                                     static_cast<int>(isl.joints.size()), info, m_debugDrawer, m_dispatcher1);
     m_constraintSolver->allSolved(info, m_debugDrawer);
   }
 
  private:
   IslandRecorder* recorder_;
-  bool lean_ = false;
+  bool lean_ = false, stepped_ = false;
 };
+
+// Bullet's side of one world of cars. The cars have no contacts, so the collision
+// configuration's pools are kept small (the defaults allocate and clear 4096
+// manifolds and algorithms, ~1 ms a world).
+btDefaultCollisionConstructionInfo small_pools() {
+  btDefaultCollisionConstructionInfo ci;
+  ci.m_defaultMaxPersistentManifoldPoolSize = 16;
+  ci.m_defaultMaxCollisionAlgorithmPoolSize = 16;
+  return ci;
+}
+
+}  // namespace
+
+struct CarWorldContext {
+  btDefaultCollisionConfiguration config{small_pools()};
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  IslandRecorder solver;
+  CarWorld world{&dispatcher, &broadphase, &solver, &config};
+};
+
+namespace {
 
 class BulletCar final : public Plant {
  public:
-  explicit BulletCar(const Scenario& sc);
+  /// A car in its own world, or in `shared` (another car's world), started
+  /// y_offset (m) to the left of the origin.
+  explicit BulletCar(const Scenario& sc, CarWorldContext* shared = nullptr, double y_offset = 0.0);
   ~BulletCar() override;
   const PlantState& state() const override { return s_; }
-  void step(std::span<const WheelActuation> act, double steer, double dt) override;
+  void step(std::span<const WheelActuation> act, double steer, double dt) override {
+    apply_forces(act, steer, dt);
+    ctx_->world.stepSimulation(dt, 0);
+    after_step(dt);
+  }
   std::string name() const override { return "bullet"; }
+  /// The two halves of step(), around the world's step (for cars sharing a world).
+  void apply_forces(std::span<const WheelActuation> act, double steer, double dt);
+  void after_step(double dt) {
+    s_.t += dt;
+    read_state(dt);
+  }
 
  private:
   void read_state(double dt);
@@ -136,11 +178,9 @@ class BulletCar final : public Plant {
   btVector3 prev_vel_{0, 0, 0};
   double yaw_unwrapped_ = 0.0;
 
-  btDefaultCollisionConfiguration config_;
-  btCollisionDispatcher dispatcher_{&config_};
-  btDbvtBroadphase broadphase_;
-  IslandRecorder solver_;
-  CarWorld world_{&dispatcher_, &broadphase_, &solver_, &config_};
+  std::unique_ptr<CarWorldContext> own_;  // the world, unless shared
+  CarWorldContext* ctx_;
+  btDiscreteDynamicsWorld& world_;
   std::unique_ptr<btStaticPlaneShape> road_shape_;
   std::unique_ptr<btBoxShape> chassis_shape_;
   std::unique_ptr<btCylinderShape> wheel_shape_;
@@ -149,7 +189,13 @@ class BulletCar final : public Plant {
 
 btVector3 axis(const btTransform& t, int i) { return t.getBasis().getColumn(i); }
 
-BulletCar::BulletCar(const Scenario& sc) : car_(sc.vehicle.car), tp_(quarter_car_params(sc)), road_(sc.road) {
+BulletCar::BulletCar(const Scenario& sc, CarWorldContext* shared, double y_offset)
+    : car_(sc.vehicle.car),
+      tp_(quarter_car_params(sc)),
+      road_(sc.road),
+      own_(shared ? nullptr : std::make_unique<CarWorldContext>()),
+      ctx_(shared ? shared : own_.get()),
+      world_(ctx_->world) {
   const auto& v = sc.vehicle;
   const auto& c = car_;
   lat_ = sc.tire.lat;
@@ -199,6 +245,7 @@ BulletCar::BulletCar(const Scenario& sc) : car_(sc.vehicle.car), tp_(quarter_car
   // Initial pose: the car level with the road at the origin, heading +x.
   btTransform road_frame = btTransform::getIdentity();
   road_frame.setRotation(btQuaternion(btVector3(0, 1, 0), -theta));
+  road_frame.setOrigin(btVector3(0, y_offset, 0));
   const btVector3 v0 = road_frame.getBasis() * btVector3(sc.initial_speed, 0, 0);
 
   chassis_shape_ = std::make_unique<btBoxShape>(btVector3(c.body_length / 2, c.body_width / 2, 0.3));
@@ -277,7 +324,7 @@ double BulletCar::brake_actuator(CarWheel& w, double command, double dt) const {
   return w.brake_out;
 }
 
-void BulletCar::step(std::span<const WheelActuation> act, double steer, double dt) {
+void BulletCar::apply_forces(std::span<const WheelActuation> act, double steer, double dt) {
   const btTransform& tc = chassis_->getWorldTransform();
   const btVector3 zc = axis(tc, 2);
   const btVector3 omega_c = chassis_->getAngularVelocity();
@@ -418,9 +465,6 @@ void BulletCar::step(std::span<const WheelActuation> act, double steer, double d
   s_.air_drag = f_air;
 
   prev_vel_ = chassis_->getLinearVelocity();
-  world_.stepSimulation(dt, 0);
-  s_.t += dt;
-  read_state(dt);
 }
 
 void BulletCar::read_state(double dt) {
@@ -483,5 +527,28 @@ void BulletCar::read_state(double dt) {
 }  // namespace
 
 std::unique_ptr<Plant> make_bullet_car(const Scenario& sc) { return std::make_unique<BulletCar>(sc); }
+
+// n cars in one world.
+struct CarFleet::Impl {
+  CarWorldContext ctx;
+  std::vector<std::unique_ptr<BulletCar>> cars;
+};
+
+CarFleet::CarFleet(const Scenario& sc, int n, double spacing) : impl_(std::make_unique<Impl>()) {
+  if (sc.vehicle.model != "car") throw std::invalid_argument("CarFleet: the scenario's vehicle.model must be car");
+  for (int i = 0; i < n; ++i) impl_->cars.push_back(std::make_unique<BulletCar>(sc, &impl_->ctx, spacing * i));
+}
+
+CarFleet::~CarFleet() = default;
+
+int CarFleet::size() const { return static_cast<int>(impl_->cars.size()); }
+
+const PlantState& CarFleet::state(int i) const { return impl_->cars[static_cast<std::size_t>(i)]->state(); }
+
+void CarFleet::step(std::span<const WheelActuation> act, std::span<const double> steer, double dt) {
+  for (std::size_t i = 0; i < impl_->cars.size(); ++i) impl_->cars[i]->apply_forces(act.subspan(4 * i, 4), steer[i], dt);
+  impl_->ctx.world.stepSimulation(dt, 0);
+  for (auto& c : impl_->cars) c->after_step(dt);
+}
 
 }  // namespace tl

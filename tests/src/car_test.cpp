@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "tractionlab/car_fleet.hpp"
+#include "tractionlab/plant.hpp"
 #include "tractionlab/simulation.hpp"
 
 namespace tl {
@@ -212,6 +214,40 @@ TEST(Car, BadCarInputIsNamed) {
     EXPECT_NE(e.find("the car runs on bullet"), std::string::npos) << plant << ": " << e;
     EXPECT_NE(e.find("car.yaml:"), std::string::npos) << e;
   }
+}
+
+TEST(Car, CarsSharingAWorldDriveAsEachAlone) {
+  // Three cars 4 m apart in one world, each with its own brake torques and steer
+  // (one brakes straight, one brakes in a left turn, one drives on), against the
+  // same cars each alone in its world. They share nothing but the world: the same
+  // motion to rounding (the offset in y changes the last bits of positions).
+  const Scenario sc = load_scenario(std::string(TL_SOURCE_DIR) + "/scenarios/car/straight-dry-abs.yaml");
+  const int n = 3;
+  CarFleet fleet(sc, n, 4.0);
+  std::vector<std::unique_ptr<Plant>> alone;
+  for (int i = 0; i < n; ++i) alone.push_back(make_plant(sc));
+  const WheelActuation per_car[3][4] = {{{1200, 0}, {1200, 0}, {500, 0}, {500, 0}},
+                                        {{900, 0}, {900, 0}, {400, 0}, {400, 0}},
+                                        {{0, 0}, {0, 0}, {0, 150}, {0, 150}}};
+  const double steer[3] = {0.0, 0.03, -0.01};
+  std::vector<WheelActuation> act;
+  for (const auto& c : per_car) act.insert(act.end(), std::begin(c), std::end(c));
+  for (int k = 0; k < 1500; ++k) {
+    fleet.step(act, steer, sc.sim.dt);
+    for (int i = 0; i < n; ++i) alone[static_cast<std::size_t>(i)]->step(per_car[i], steer[i], sc.sim.dt);
+  }
+  for (int i = 0; i < n; ++i) {
+    const PlantState& f = fleet.state(i);
+    const PlantState& a = alone[static_cast<std::size_t>(i)]->state();
+    EXPECT_NEAR(f.x, a.x, 1e-9 * (1.0 + std::abs(a.x))) << i;
+    EXPECT_NEAR(f.y - 4.0 * i, a.y, 1e-9) << i;
+    EXPECT_NEAR(f.v, a.v, 1e-9) << i;
+    EXPECT_NEAR(f.yaw, a.yaw, 1e-9) << i;
+    for (std::size_t w = 0; w < 4; ++w) EXPECT_NEAR(f.wheels[w].omega, a.wheels[w].omega, 1e-7) << i << " wheel " << w;
+  }
+  // And the three did different things.
+  EXPECT_GT(std::abs(fleet.state(1).yaw), 0.05);
+  EXPECT_GT(fleet.state(2).v, fleet.state(0).v + 5.0);
 }
 
 }  // namespace
