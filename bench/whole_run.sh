@@ -43,20 +43,24 @@ row "paper scenario (4 s), bullet, CSV" 4 "$TL" run "$PAPER" --out "$OUT/run" --
 row "paper scenario (4 s), bullet, --no-csv" 4 "$TL" run "$PAPER" --out "$OUT/run" --quiet --no-csv
 row "paper scenario (4 s), ode, CSV" 4 "$TL" run "$PAPER" --set sim.plant=ode --out "$OUT/run" --quiet
 row "paper scenario (4 s), ode, --no-csv" 4 "$TL" run "$PAPER" --set sim.plant=ode --out "$OUT/run" --quiet --no-csv
-COAST=(--set driver.brake_torque=0 --set "expect={}")
+# Cruising: the drive torque 84.2 N m holds 24 m/s (it balances r (2 F_rr + F_air)
+# there), so every tick is a rolling one (a coasting car would stop within minutes
+# and then time a car at rest, its speed decaying through denormal numbers).
+COAST=(--set driver.brake_torque=0 --set driver.drive_torque=84.2 --set "expect={}")
 for d in 10 100 1000; do
-  row "coasting ${d} s, bullet, CSV every step" "$d" "$TL" run "$PAPER" "${COAST[@]}" --set sim.duration=$d --out "$OUT/run" --quiet
-  row "coasting ${d} s, bullet, --no-csv" "$d" "$TL" run "$PAPER" "${COAST[@]}" --set sim.duration=$d --out "$OUT/run" --quiet --no-csv
+  row "cruising ${d} s, bullet, CSV every step" "$d" "$TL" run "$PAPER" "${COAST[@]}" --set sim.duration=$d --out "$OUT/run" --quiet
+  row "cruising ${d} s, bullet, --no-csv" "$d" "$TL" run "$PAPER" "${COAST[@]}" --set sim.duration=$d --out "$OUT/run" --quiet --no-csv
 done
 for rate in 100 10; do
-  row "coasting 100 s, bullet, CSV at ${rate} Hz" 100 "$TL" run "$PAPER" "${COAST[@]}" --set sim.duration=100 --set sim.output_rate=$rate --out "$OUT/run" --quiet
+  row "cruising 100 s, bullet, CSV at ${rate} Hz" 100 "$TL" run "$PAPER" "${COAST[@]}" --set sim.duration=100 --set sim.output_rate=$rate --out "$OUT/run" --quiet
 done
-row "coasting 100 s, ode, CSV every step" 100 "$TL" run "$PAPER" "${COAST[@]}" --set sim.plant=ode --set sim.duration=100 --out "$OUT/run" --quiet
-row "coasting 100 s, ode, --no-csv" 100 "$TL" run "$PAPER" "${COAST[@]}" --set sim.plant=ode --set sim.duration=100 --out "$OUT/run" --quiet --no-csv
+row "cruising 100 s, ode, CSV every step" 100 "$TL" run "$PAPER" "${COAST[@]}" --set sim.plant=ode --set sim.duration=100 --out "$OUT/run" --quiet
+row "cruising 100 s, ode, --no-csv" 100 "$TL" run "$PAPER" "${COAST[@]}" --set sim.plant=ode --set sim.duration=100 --out "$OUT/run" --quiet --no-csv
 # The car (4 wheel bodies on 6-DOF joints, combined-slip Magic Formula tires, ABS on
 # each wheel) for 10 s at 1 ms from 100 km/h: braking (stops after about 3.5 s and
 # stands for the rest, as the run does not end at the stop) and coasting (pedal off).
-CAR_BRAKE=(--set sim.duration=10 --set sim.stop_speed=0 --set "expect={}")
+# The ECE R13-H probes (separate runs without ABS for k_M) are switched off: one run each.
+CAR_BRAKE=(--set sim.duration=10 --set sim.stop_speed=0 --set "expect={}" --set metrics.adhesion_utilisation=false)
 CAR_COAST=("${CAR_BRAKE[@]}" --set driver.brake_pedal=0)
 row "car braking from 100 km/h, 10 s, CSV" 10 "$TL" run "$CAR" "${CAR_BRAKE[@]}" --out "$OUT/run" --quiet
 row "car braking from 100 km/h, 10 s, --no-csv" 10 "$TL" run "$CAR" "${CAR_BRAKE[@]}" --out "$OUT/run" --quiet --no-csv
@@ -73,7 +77,7 @@ fi
 if [ "${CALLGRIND:-0}" = 1 ] && command -v valgrind >/dev/null; then
   irefs() { valgrind --tool=callgrind --callgrind-out-file="$OUT/cg" "$@" 2>&1 >/dev/null | awk '/refs:/{gsub(",", "", $4); print $4}'; }
   car_ir=$(irefs "$TL" run "$CAR" "${CAR_BRAKE[@]}" --out "$OUT/run" --quiet --no-csv)
-  start_ir=$(irefs "$TL" run "$CAR" --set sim.duration=0.001 --set "expect={}" --out "$OUT/run" --quiet --no-csv)
+  start_ir=$(irefs "$TL" run "$CAR" --set sim.duration=0.001 --set "expect={}" --set metrics.adhesion_utilisation=false --out "$OUT/run" --quiet --no-csv)
   echo
   echo "| instructions (callgrind) | total | per 1 ms step |"
   echo "|---|---:|---:|"

@@ -234,6 +234,7 @@ class BulletQuarterCar final : public Plant {
 BulletQuarterCar::BulletQuarterCar(const Scenario& sc) : p_(quarter_car_params(sc)), road_(sc.road) {
   s_.wheels.resize(1);
   world_.setGravity(btVector3(0, 0, -p_.gravity));
+  world_.getSolverInfo().m_numIterations = sc.sim.solver_iterations.value_or(10);
   const double r = p_.radius;
   const double fz0 = p_.mass * p_.gravity;
   const double hub_z = r - fz0 / p_.kz;  // static deflection: F_z = M g at rest

@@ -33,9 +33,93 @@ namespace {
 constexpr int kGroupRoad = 1;
 constexpr int kGroupCar = 2;
 
+
+// The wheel's joint, lean: what the 6-DOF joint below asks, written as its four
+// rows (five at a travel limit) for Bullet's sequential-impulse solver. Frame A is
+// the chassis frame at the hardpoint, turned by the steer angle about chassis z;
+// the wheel's centre stays on A's z axis (rows along A's x and y) and its axle
+// along A's y (rows about A's x and z, the hinge's form); travel along z is free
+// between -rebound and +bump, where a one-sided row stops it. Jacobians as
+// Bullet's point-to-point and hinge joints write them: for a direction d,
+// J = [d, r_A x d, -d, -(r_B x d)], right-hand side erp/dt times the error.
+class WheelJoint final : public btTypedConstraint {
+ public:
+  WheelJoint(btRigidBody& chassis, btRigidBody& wheel, const btVector3& hardpoint, double rebound, double bump)
+      : btTypedConstraint(D6_CONSTRAINT_TYPE, chassis, wheel), hardpoint_(hardpoint), rebound_(rebound), bump_(bump) {}
+  void set_steer(double delta) {
+    cos_ = std::cos(delta);
+    sin_ = std::sin(delta);
+  }
+  void getInfo1(btConstraintInfo1* info) override {
+    frame();
+    info->m_numConstraintRows = limit_ != 0 ? 5 : 4;
+    info->nub = 6 - info->m_numConstraintRows;
+  }
+  void getInfo2(btConstraintInfo2* info) override {
+    const double k = info->fps * info->erp;
+    const int skip = info->rowskip;
+    const btVector3 rel = p_b_ - p_a_;  // wheel centre from the hardpoint, world
+    const btVector3 r_a = p_b_ - m_rbA.getCenterOfMassPosition();  // A's material point at the wheel centre
+    auto linear = [&](int row, const btVector3& d, double error) {
+      const btVector3 ja = r_a.cross(d);
+      for (int c = 0; c < 3; ++c) {
+        info->m_J1linearAxis[row * skip + c] = d[c];
+        info->m_J1angularAxis[row * skip + c] = ja[c];
+        info->m_J2linearAxis[row * skip + c] = -d[c];
+        info->m_J2angularAxis[row * skip + c] = 0.0;  // the wheel's centre is its centre of mass
+      }
+      info->m_constraintError[row * skip] = k * error;
+    };
+    auto angular = [&](int row, const btVector3& d, double error) {
+      for (int c = 0; c < 3; ++c) {
+        info->m_J1angularAxis[row * skip + c] = d[c];
+        info->m_J2angularAxis[row * skip + c] = -d[c];
+      }
+      info->m_constraintError[row * skip] = k * error;
+    };
+    linear(0, x_a_, rel.dot(x_a_));
+    linear(1, y_a_, rel.dot(y_a_));
+    const btVector3 u = y_a_.cross(m_rbB.getWorldTransform().getBasis().getColumn(1));  // axle misalignment
+    angular(2, x_a_, u.dot(x_a_));
+    angular(3, z_a_, u.dot(z_a_));
+    if (limit_ != 0) {
+      const double z = rel.dot(z_a_);
+      linear(4, z_a_, limit_ > 0 ? z - bump_ : z + rebound_);
+      // Only push back into the travel: at the bump the wheel down and the chassis
+      // up (impulse >= 0 along z_A on the chassis), at full rebound the reverse.
+      info->m_lowerLimit[4 * skip] = limit_ > 0 ? 0.0 : -SIMD_INFINITY;
+      info->m_upperLimit[4 * skip] = limit_ > 0 ? SIMD_INFINITY : 0.0;
+    }
+  }
+  void setParam(int, btScalar, int) override {}
+  btScalar getParam(int, int) const override { return 0.0; }
+
+ private:
+  void frame() {
+    const btTransform& ta = m_rbA.getCenterOfMassTransform();
+    const btMatrix3x3& b = ta.getBasis();
+    const btVector3 cx = b.getColumn(0), cy = b.getColumn(1);
+    z_a_ = b.getColumn(2);
+    x_a_ = cx * cos_ + cy * sin_;
+    y_a_ = cy * cos_ - cx * sin_;
+    p_a_ = ta * hardpoint_;
+    p_b_ = m_rbB.getCenterOfMassPosition();
+    const double z = (p_b_ - p_a_).dot(z_a_);
+    limit_ = z > bump_ ? 1 : (z < -rebound_ ? -1 : 0);
+  }
+
+  btVector3 hardpoint_;
+  double rebound_, bump_;
+  double cos_ = 1.0, sin_ = 0.0;
+  btVector3 x_a_, y_a_, z_a_, p_a_, p_b_;
+  int limit_ = 0;
+};
+
 struct CarWheel {
   std::unique_ptr<btRigidBody> body;
-  std::unique_ptr<btGeneric6DofSpring2Constraint> joint;
+  std::unique_ptr<WheelJoint> lean;                    // vehicle.wheel_joint: lean
+  std::unique_ptr<btGeneric6DofSpring2Constraint> d6;  // vehicle.wheel_joint: generic6dof
+  btTypedConstraint* joint = nullptr;                  // the one in the world
   btVector3 hardpoint;      // wheel centre at the static position, chassis frame
   btTransform frame_b;      // constraint frame in the wheel body
   double static_load = 0.0; // spring preload: the sprung weight on this corner, N
@@ -93,6 +177,13 @@ class CarWorld final : public btDiscreteDynamicsWorld {
   }
   void calculateSimulationIslands() override {
     if (!lean_) btDiscreteDynamicsWorld::calculateSimulationIslands();
+  }
+  // The base class damps the velocities (the cars' damping is 0: a factor of
+  // exactly 1, two pow() a body) and predicts each body's transform into its
+  // interpolation transform, which only continuous collision detection and
+  // motion states read (the cars use neither) and integrateTransforms overwrites.
+  void predictUnconstraintMotion(btScalar dt) override {
+    if (!lean_) btDiscreteDynamicsWorld::predictUnconstraintMotion(dt);
   }
   void solveConstraints(btContactSolverInfo& info) override {
     if (!lean_) {
@@ -221,6 +312,9 @@ BulletCar::BulletCar(const Scenario& sc, CarWorldContext* shared, double y_offse
   }
 
   world_.setGravity(btVector3(0, 0, -g));
+  // 5: with the lean joint the whole time series then equals a 50-iteration solve
+  // to 1e-10 m (docs/benchmarks.md, tests/src/car_test.cpp); the 6-DOF joint keeps Bullet's 10.
+  world_.getSolverInfo().m_numIterations = sc.sim.solver_iterations.value_or(c.wheel_joint == "lean" ? 5 : 10);
   // The road: a plane through the origin rising `grade` per metre along +x.
   const double theta = std::atan(road_.grade);
   const btVector3 n_road(-std::sin(theta), 0, std::cos(theta));
@@ -282,18 +376,24 @@ BulletCar::BulletCar(const Scenario& sc, CarWorldContext* shared, double y_offse
     w.frame_b = btTransform::getIdentity();
     // Rotation order X, Z, Y: the free spin (y) is the last angle, so it never meets the
     // +-90 degree singularity of the middle angle.
-    w.joint = std::make_unique<btGeneric6DofSpring2Constraint>(*chassis_, *w.body, fa, w.frame_b, RO_XZY);
-    w.joint->setLinearLowerLimit(btVector3(0, 0, -w.susp->travel_rebound));
-    w.joint->setLinearUpperLimit(btVector3(0, 0, w.susp->travel_bump));
-    w.joint->setAngularLowerLimit(btVector3(0, 1, 0));   // y: lower > upper = free (spin)
-    w.joint->setAngularUpperLimit(btVector3(0, -1, 0));
+    if (c.wheel_joint == "generic6dof") {
+      w.d6 = std::make_unique<btGeneric6DofSpring2Constraint>(*chassis_, *w.body, fa, w.frame_b, RO_XZY);
+      w.d6->setLinearLowerLimit(btVector3(0, 0, -w.susp->travel_rebound));
+      w.d6->setLinearUpperLimit(btVector3(0, 0, w.susp->travel_bump));
+      w.d6->setAngularLowerLimit(btVector3(0, 1, 0));  // y: lower > upper = free (spin)
+      w.d6->setAngularUpperLimit(btVector3(0, -1, 0));
+      w.joint = w.d6.get();
+    } else {
+      w.lean = std::make_unique<WheelJoint>(*chassis_, *w.body, w.hardpoint, w.susp->travel_rebound, w.susp->travel_bump);
+      w.joint = w.lean.get();
+    }
   }
   for (btRigidBody* body : {chassis_.get(), w_[0].body.get(), w_[1].body.get(), w_[2].body.get(), w_[3].body.get()}) {
     body->setActivationState(DISABLE_DEACTIVATION);
     body->setDamping(0, 0);
     world_.addRigidBody(body, kGroupCar, 0);  // no contacts: tires are force elements
   }
-  for (auto& w : w_) world_.addConstraint(w.joint.get(), true);
+  for (auto& w : w_) world_.addConstraint(w.joint, true);
 
   s_.wheels.resize(4);
   for (std::size_t i = 0; i < 4; ++i) {
@@ -306,7 +406,7 @@ BulletCar::BulletCar(const Scenario& sc, CarWorldContext* shared, double y_offse
 }
 
 BulletCar::~BulletCar() {
-  for (auto& w : w_) world_.removeConstraint(w.joint.get());
+  for (auto& w : w_) world_.removeConstraint(w.joint);
   for (auto& w : w_) world_.removeRigidBody(w.body.get());
   world_.removeRigidBody(chassis_.get());
   world_.removeRigidBody(road_body_.get());
@@ -346,10 +446,14 @@ void BulletCar::apply_forces(std::span<const WheelActuation> act, double steer, 
     // Steering: turn the joint frame about the chassis z axis.
     if (w.front && w.steer != steer_c) {
       w.steer = steer_c;
-      btTransform fa = btTransform::getIdentity();
-      fa.setOrigin(w.hardpoint);
-      fa.setRotation(btQuaternion(btVector3(0, 0, 1), w.steer));
-      w.joint->setFrames(fa, w.frame_b);
+      if (w.d6) {
+        btTransform fa = btTransform::getIdentity();
+        fa.setOrigin(w.hardpoint);
+        fa.setRotation(btQuaternion(btVector3(0, 0, 1), w.steer));
+        w.d6->setFrames(fa, w.frame_b);
+      } else {
+        w.lean->set_steer(w.steer);
+      }
     }
     // Suspension: spring preload + rate, damper, anti-roll bar; compression positive.
     const SuspensionSpec& sp = *w.susp;
@@ -365,21 +469,17 @@ void BulletCar::apply_forces(std::span<const WheelActuation> act, double steer, 
     const btVector3 hub_vel = w.body->getLinearVelocity();
     const btVector3 omega_w = w.body->getAngularVelocity();
     const btVector3 a_axle = axis(tw, 1);
-    const btVector3 to = hub - zc * (r + 0.5);
-    btCollisionWorld::ClosestRayResultCallback ray(hub, to);
-    ray.m_collisionFilterGroup = kGroupRoad;
-    ray.m_collisionFilterMask = kGroupRoad;
-    // Against the road object directly: the same ray and callback as world.rayTest, without the broadphase walk.
-    btTransform from_t = btTransform::getIdentity(), to_t = btTransform::getIdentity();
-    from_t.setOrigin(hub);
-    to_t.setOrigin(to);
-    btCollisionWorld::rayTestSingle(from_t, to_t, road_body_.get(), road_shape_.get(), road_body_->getWorldTransform(), ray);
+    // The road is the plane n.x = d (btStaticPlaneShape): the ray from the hub, r + 0.5
+    // along -z of the chassis, meets it in closed form.
+    const btVector3& n_road = road_shape_->getPlaneNormal();
+    const double height = n_road.dot(hub) - road_shape_->getPlaneConstant();  // hub above the road, m
+    const double closing = n_road.dot(zc);  // > 0: the ray runs down onto the road
     double fz = 0.0;
     btVector3 n = zc;
     double r_loaded = r;  // hub height over the road: the moment arm of the patch forces
-    if (ray.hasHit()) {
-      n = ray.m_hitNormalWorld;
-      r_loaded = (hub - ray.m_hitPointWorld).dot(n);
+    if (closing > 0.0 && height >= 0.0 && height <= (r + 0.5) * closing) {
+      n = n_road;
+      r_loaded = height;
       const double deflection = r - r_loaded;
       if (deflection > 0.0) fz = std::max(0.0, kt_ * deflection - ct_ * hub_vel.dot(n));
       r_loaded = std::min(r_loaded, r);

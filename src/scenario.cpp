@@ -212,7 +212,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& file, co
                                      "tire_vertical_stiffness", "tire_vertical_damping"};
     if (car) {
       for (const char* k : {"preset", "cg_to_front", "wheelbase", "track_front", "track_rear", "cg_height", "inertia",
-                            "suspension", "brakes", "driveline", "steering_ratio", "max_steer", "body"})
+                            "suspension", "brakes", "driveline", "steering_ratio", "max_steer", "body", "wheel_joint"})
         keys.push_back(k);
     }
     r.map(v, "vehicle", keys);
@@ -270,6 +270,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& file, co
       pos(v["track_rear"], "vehicle.track_rear", c.track_rear);
       pos(v["cg_height"], "vehicle.cg_height", c.cg_height);
       pos(v["steering_ratio"], "vehicle.steering_ratio", c.steering_ratio);
+      if (v["wheel_joint"]) c.wheel_joint = r.choice(v["wheel_joint"], "vehicle.wheel_joint", {"lean", "generic6dof"});
       pos(v["max_steer"], "vehicle.max_steer", c.max_steer);
       if (v["inertia"]) {
         const YAML::Node n = v["inertia"];
@@ -626,7 +627,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& file, co
   // sim
   {
     const YAML::Node s = r.required(root, "", "sim");
-    r.map(s, "sim", {"plant", "dt", "duration", "stop_speed", "run_after_stop", "output_rate"});
+    r.map(s, "sim", {"plant", "dt", "duration", "stop_speed", "run_after_stop", "output_rate", "solver_iterations"});
     auto& sim = sc.sim;
     if (s["plant"]) sim.plant = r.choice(s["plant"], "sim.plant", {"bullet", "bullet_hinge", "ode"});
     if (sim.plant == "ode" && sc.vehicle.model == "car")
@@ -638,6 +639,12 @@ Scenario load_scenario_text(const std::string& text, const std::string& file, co
     sim.duration = r.positive(r.required(s, "sim", "duration"), "sim.duration");
     if (s["stop_speed"]) sim.stop_speed = r.nonneg(s["stop_speed"], "sim.stop_speed");
     if (s["run_after_stop"]) sim.run_after_stop = r.nonneg(s["run_after_stop"], "sim.run_after_stop");
+    if (s["solver_iterations"]) {
+      const double it = r.number(s["solver_iterations"], "sim.solver_iterations");
+      if (!(it >= 1.0 && it <= 1000.0) || it != std::floor(it))
+        r.fail(s["solver_iterations"], "sim.solver_iterations", "'sim.solver_iterations' must be a whole number in [1, 1000], got " + s["solver_iterations"].Scalar());
+      sim.solver_iterations = static_cast<int>(it);
+    }
     if (s["output_rate"]) sim.output_rate = r.positive(s["output_rate"], "sim.output_rate");
     const double ticks = sim.duration / sim.dt;
     if (ticks > 1e9) r.fail(s["duration"], "sim.duration", "'sim.duration' / 'sim.dt' exceeds 1e9 steps");

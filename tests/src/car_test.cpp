@@ -250,5 +250,53 @@ TEST(Car, CarsSharingAWorldDriveAsEachAlone) {
   EXPECT_GT(fleet.state(2).v, fleet.state(0).v + 5.0);
 }
 
+Scenario car_file(const std::string& name, const std::vector<std::string>& sets = {}) {
+  std::vector<Override> ov;
+  for (const auto& s : sets) ov.push_back(parse_override(s));
+  return load_scenario(std::string(TL_SOURCE_DIR) + "/scenarios/car/" + name, ov);
+}
+
+TEST(Car, LeanJointSolveIsConvergedAtItsDefaultIterations) {
+  // The car's default (lean joint, 5 solver iterations) against the same joint
+  // solved with 50 iterations, step by step over two open-loop manoeuvres: a locked
+  // stop in a turn and ABS on split friction. A converged solve leaves only
+  // rounding: a micrometre, a microradian, 1e-4 rad/s of wheel spin (a wheel-speed
+  // sensor resolves ~0.1 rad/s) are far below anything a manoeuvre measures.
+  for (const char* name : {"turn-brake-locked.yaml", "split-mu-abs-open-loop.yaml"}) {
+    Simulation a(car_file(name), nullptr), b(car_file(name, {"sim.solver_iterations=50"}), nullptr);
+    double dx = 0.0, dyaw = 0.0, dw = 0.0;
+    while (!a.done() && !b.done()) {
+      a.step();
+      b.step();
+      const PlantState &sa = a.state(), &sb = b.state();
+      dx = std::max(dx, std::hypot(sa.x - sb.x, sa.y - sb.y));
+      dyaw = std::max(dyaw, std::abs(sa.yaw - sb.yaw));
+      for (std::size_t w = 0; w < 4; ++w) dw = std::max(dw, std::abs(sa.wheels[w].omega - sb.wheels[w].omega));
+    }
+    EXPECT_TRUE(a.done() && b.done()) << name;
+    EXPECT_LT(dx, 1e-6) << name;
+    EXPECT_LT(dyaw, 1e-6) << name;
+    EXPECT_LT(dw, 1e-4) << name;
+  }
+}
+
+TEST(Car, LeanJointAgreesWithTheSixDofJoint) {
+  // The lean joint writes the 6-DOF joint's constraint as four rows; the two differ
+  // in the rotation axes (Euler XZY against the axle-alignment form) and in the
+  // anchor of the linear rows (mass-weighted against the wheel centre). Open loop
+  // (no ABS or driver to amplify rounding), the stops must agree within two
+  // physics steps of travel at the start, 2 x 27.8 m/s x 1 ms = 0.056 m, and the
+  // heading within 0.01 rad; both keep the hubs on their suspension lines to well
+  // under a millimetre (a fifteenth of the 15 mm static tire deflection).
+  for (const char* name : {"straight-dry-locked.yaml", "turn-brake-locked.yaml"}) {
+    const RunResult lean = run(car_file(name));
+    const RunResult d6 = run(car_file(name, {"vehicle.wheel_joint=generic6dof"}));
+    EXPECT_NEAR(metric(lean, "stopping_distance_m"), metric(d6, "stopping_distance_m"), 0.056) << name;
+    EXPECT_NEAR(metric(lean, "final_heading_rad"), metric(d6, "final_heading_rad"), 0.01) << name;
+    EXPECT_LT(metric(lean, "max_joint_drift_m"), 1e-3) << name;
+    EXPECT_LT(metric(d6, "max_joint_drift_m"), 1e-3) << name;
+  }
+}
+
 }  // namespace
 }  // namespace tl

@@ -120,6 +120,15 @@ TEST(Scenario, UnknownMetricInExpect) {
   EXPECT_NE(error_of(kGood + "expect:\n  max_slip: {min: 2, max: 1}\n").find("min > max"), std::string::npos);
 }
 
+TEST(Scenario, SolverIterationsAreAWholeNumber) {
+  EXPECT_EQ(load_scenario_text(kGood, "s.yaml", {parse_override("sim.solver_iterations=7")}).sim.solver_iterations, 7);
+  EXPECT_FALSE(load_scenario_text(kGood, "s.yaml").sim.solver_iterations.has_value());  // the plant's default
+  for (const char* bad : {"2.5", "0", "-3", "1e9", "ten"}) {
+    const std::string e = error_of(kGood, {parse_override(std::string("sim.solver_iterations=") + bad)});
+    EXPECT_NE(e.find("sim.solver_iterations"), std::string::npos) << bad << ": " << e;
+  }
+}
+
 TEST(Scenario, SetOverridesAnyKey) {
   const Scenario sc = load_scenario_text(kGood, "s.yaml",
                                          {parse_override("vehicle.mass=450"), parse_override("road.mu=[[0, 0.8], [1, 0.3]]"),

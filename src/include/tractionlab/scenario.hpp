@@ -58,6 +58,7 @@ struct CarSpec {
   double awd_front_share = 0.5;     ///< awd: share of the engine torque to the front axle, 1
   Schedule engine_torque = Schedule::constant(2500.0);  ///< total torque to the driven wheels at full throttle against speed, N m (x: m/s)
   double steering_ratio = 16.0;     ///< steering-wheel angle / road-wheel angle, 1
+  std::string wheel_joint = "lean";  ///< lean (4 rows, plant_car.cpp) | generic6dof (btGeneric6DofSpring2Constraint)
   double max_steer = 0.6;           ///< road-wheel steer limit, rad
 };
 
@@ -119,6 +120,7 @@ struct SimSpec {
   double duration = 4.0;            ///< s
   double stop_speed = 0.1;          ///< m/s: the run ends below it (after run_after_stop)
   double run_after_stop = 0.0;      ///< keep simulating this long after the stop, s
+  std::optional<int> solver_iterations;  ///< Bullet's sequential-impulse iterations a step; empty: 5 for the car, 10 for bullet_hinge
   std::optional<double> output_rate;  ///< CSV rows per second, Hz; empty: every physics step
 };
 
