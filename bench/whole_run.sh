@@ -15,12 +15,18 @@ CAR="$SRC/scenarios/car/straight-dry-abs.yaml"
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 
-# best wall (s) and its peak RSS (kB) over N repeats of a command
+# best wall (s, from the nanosecond clock: /usr/bin/time's %e has 10 ms steps) and
+# its peak RSS (kB) over N repeats of a command
 best() {
   local bw=1e9 brss=0
   for _ in $(seq "$N"); do
-    /usr/bin/time -f "%e %M" -o "$OUT/t" "$@" >/dev/null 2>&1 || true
-    read -r w rss <"$OUT/t"
+    local t0 t1
+    t0=$(date +%s%N)
+    /usr/bin/time -f "%M" -o "$OUT/t" "$@" >/dev/null 2>&1 || true
+    t1=$(date +%s%N)
+    local w rss
+    w=$(awk -v a="$t0" -v b="$t1" 'BEGIN{printf "%.4f", (b - a) / 1e9}')
+    read -r rss <"$OUT/t"
     if awk "BEGIN{exit !($w < $bw)}"; then bw=$w; brss=$rss; fi
     rm -rf "$OUT/run"
   done
@@ -52,8 +58,10 @@ for d in 10 100 1000; do
   row "cruising ${d} s, bullet, --no-csv" "$d" "$TL" run "$PAPER" "${COAST[@]}" --set sim.duration=$d --out "$OUT/run" --quiet --no-csv
 done
 for rate in 100 10; do
-  row "cruising 100 s, bullet, CSV at ${rate} Hz" 100 "$TL" run "$PAPER" "${COAST[@]}" --set sim.duration=100 --set sim.output_rate=$rate --out "$OUT/run" --quiet
+  row "cruising 1000 s, bullet, CSV at ${rate} Hz" 1000 "$TL" run "$PAPER" "${COAST[@]}" --set sim.duration=1000 --set sim.output_rate=$rate --out "$OUT/run" --quiet
 done
+# What every run pays before its first step (exec, dynamic linking, YAML): 1 ms simulated.
+row "start-up: the paper scenario for 1 ms, --no-csv" 0.001 "$TL" run "$PAPER" --set sim.duration=0.001 --set "expect={}" --out "$OUT/run" --quiet --no-csv
 row "cruising 100 s, ode, CSV every step" 100 "$TL" run "$PAPER" "${COAST[@]}" --set sim.plant=ode --set sim.duration=100 --out "$OUT/run" --quiet
 row "cruising 100 s, ode, --no-csv" 100 "$TL" run "$PAPER" "${COAST[@]}" --set sim.plant=ode --set sim.duration=100 --out "$OUT/run" --quiet --no-csv
 # The car (4 wheel bodies on 6-DOF joints, combined-slip Magic Formula tires, ABS on

@@ -17,18 +17,20 @@ CsvRowWriter::CsvRowWriter(std::ostream& out, std::size_t columns)
       rows_per_chunk_(std::max<std::size_t>(1, kChunkBytes / (sizeof(double) * columns))),
       chunk_(rows_per_chunk_ * columns_),
       cache_(columns_) {
-  text_.reserve(rows_per_chunk_ * columns_ * 24);
+  text_.reserve(rows_per_chunk_ * columns_ * (sizeof(Cached::text) + 1));
 }
 
 void CsvRowWriter::flush() {
   // Many columns hold their value for many rows (the reference slip, the road's
   // friction, a held command, a phase flag): a value bitwise equal to the column's
   // last one reuses its text instead of being formatted again (~400 instructions).
-  text_.clear();
+  // Each number takes at most 24 characters (to_chars' longest double) and a
+  // separator: the buffer is sized for that, so the loop writes without checks.
+  text_.resize(filled_ * columns_ * (sizeof(Cached::text) + 1));
+  char* out = text_.data();
   const double* v = chunk_.data();
   for (std::size_t r = 0; r < filled_; ++r) {
-    for (std::size_t k = 0; k < columns_; ++k) {
-      if (k) text_ += ',';
+    for (std::size_t k = 0; k < columns_; ++k, ++v) {
       Cached& last = cache_[k];
       std::uint64_t bits;
       std::memcpy(&bits, v, sizeof bits);
@@ -37,12 +39,12 @@ void CsvRowWriter::flush() {
         last.len = static_cast<unsigned char>(res.ptr - last.text);
         last.bits = bits;
       }
-      text_.append(last.text, last.len);
-      ++v;
+      std::memcpy(out, last.text, last.len);
+      out += last.len;
+      *out++ = k + 1 < columns_ ? ',' : '\n';
     }
-    text_ += '\n';
   }
-  out_.write(text_.data(), static_cast<std::streamsize>(text_.size()));
+  out_.write(text_.data(), out - text_.data());
   filled_ = 0;
 }
 

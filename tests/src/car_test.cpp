@@ -298,5 +298,31 @@ TEST(Car, LeanJointAgreesWithTheSixDofJoint) {
   }
 }
 
+TEST(Car, TravelLimitsHoldTheWheelInBothJoints) {
+  // Springs of 2 kN/m (a tenth of the sedan's) and hard braking from 20 m/s: the
+  // load transfer, ~1.4 kN a wheel, would compress the front 0.7 m and extend the
+  // rear as much; the joints must stop the front at the 0.08 m bump travel and the
+  // rear at the 0.10 m rebound, within the few millimetres the solver's error
+  // correction lets a limit row sink in one step.
+  for (const char* joint : {"lean", "generic6dof"}) {
+    const Scenario sc = load(car_yaml(std::string("road: {mu: 1.0}\ninitial: {speed: 20}\ndriver: {brake_pedal: 1}\nsim: {duration: 3}\n")),
+                             {"vehicle.suspension.front.stiffness=2000", "vehicle.suspension.rear.stiffness=2000",
+                              std::string("vehicle.wheel_joint=") + joint});
+    Simulation sim(sc, nullptr);
+    double bump = 0.0, rebound = 0.0;
+    while (!sim.done()) {
+      sim.step();
+      for (std::size_t w = 0; w < 4; ++w) {
+        bump = std::max(bump, sim.state().wheels[w].suspension);
+        rebound = std::min(rebound, sim.state().wheels[w].suspension);
+      }
+    }
+    EXPECT_GT(bump, 0.08 - 1e-3) << joint << ": the front reached the bump stop";
+    EXPECT_LT(bump, 0.08 + 5e-3) << joint;
+    EXPECT_LT(rebound, -0.10 + 1e-3) << joint << ": the rear reached full rebound";
+    EXPECT_GT(rebound, -0.10 - 5e-3) << joint;
+  }
+}
+
 }  // namespace
 }  // namespace tl
