@@ -10,6 +10,20 @@ endif()
 
 option(TL_ENABLE_RENDER "Build the OSMesa frame renderer (render/); needs libosmesa6-dev, libfreetype-dev, libpng-dev" ON)
 option(TL_WERROR "Treat warnings in tractionlab's own code as errors" ON)
+# Link-time optimisation: the car's force element calls small tire functions in
+# another library every wheel and step; inlining them across libraries takes the
+# car's step from 5.7-7.4 us to 3.9-4.3 us (docs/benchmarks.md). The output is
+# byte-identical (no fast-math; x86-64 without FMA contracts nothing).
+option(TL_LTO "Link-time optimisation in Release builds" ON)
+if(TL_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT tl_ipo OUTPUT tl_ipo_why LANGUAGES CXX)
+  if(tl_ipo)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  else()
+    message(STATUS "Link-time optimisation not supported here: ${tl_ipo_why}")
+  endif()
+endif()
 include(CTest)
 
 find_package(PkgConfig REQUIRED)
