@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sweep scaling: the same 24-run sweep (each run DURATION s simulated) with -j1 and -j2;
-# prints the wall times and the speed-up. Best of REPEATS.
+# prints the wall times and the speed-up. Best of REPEATS. The runs cruise at
+# 24 m/s (the drive torque 84.2 N m balances the resistances there).
 #   bash bench/sweep_scaling.sh [BUILD_DIR=build] [REPEATS=3] [JOBS=2] [DURATION=100]
 set -eu
 B=${1:-build}
@@ -12,7 +13,7 @@ SRC=$(cd "$(dirname "$0")/.." && pwd)
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 ARGS=(sweep "$SRC/scenarios/paper/elhadri-braking.yaml" --grid road.mu=0.3:1.0:0.1 --grid controller.model_error=0,0.25,0.5
-      --set sim.duration=$D --set driver.brake_torque=0 --set "expect={}" --no-plots --quiet)
+      --set sim.duration=$D --set driver.brake_torque=0 --set driver.drive_torque=84.2 --set "expect={}" --no-plots --quiet)
 best() {
   local bw=1e9
   for _ in $(seq "$N"); do
