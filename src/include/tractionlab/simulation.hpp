@@ -41,7 +41,8 @@ class Simulation {
  public:
   /// csv may be null (no time series). The header is written at once; the rows
   /// are written in chunks and are all in the stream once the run is done (or
-  /// after finish_output()).
+  /// after finish_output(); the destructor writes what is left, so the stream
+  /// must outlive the simulation).
   Simulation(const Scenario& sc, std::ostream* csv);
   bool done() const { return done_; }
   void step();
