@@ -166,6 +166,18 @@ void BM_PaperRun(benchmark::State& st) {
 }
 BENCHMARK(BM_PaperRun)->Arg(0)->Arg(1000)->Arg(100)->ArgNames({"rate_hz"});
 
+// What a run pays before its first tick once the scenario is parsed: the
+// simulation (a copy of the scenario, the plant, driver, controllers, metrics).
+void BM_SimulationSetUp(benchmark::State& st, const char* file) {
+  const tl::Scenario sc = tl::load_scenario(std::string(TL_SOURCE_DIR) + "/scenarios/" + file);
+  for (auto _ : st) {
+    tl::Simulation sim(sc, nullptr);
+    benchmark::DoNotOptimize(sim.t());
+  }
+}
+BENCHMARK_CAPTURE(BM_SimulationSetUp, quarter_car, "paper/elhadri-braking.yaml");
+BENCHMARK_CAPTURE(BM_SimulationSetUp, car, "car/straight-dry-abs.yaml");
+
 }  // namespace
 
 BENCHMARK_MAIN();
