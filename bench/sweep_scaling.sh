@@ -18,12 +18,14 @@ best() {
   local bw=1e9
   for _ in $(seq "$N"); do
     rm -rf "$OUT/s"
-    /usr/bin/time -f "%e" -o "$OUT/t" "$TL" "${ARGS[@]}" --out "$OUT/s" "$@" >/dev/null 2>&1
-    w=$(cat "$OUT/t")
+    t0=$(date +%s%N)
+    "$TL" "${ARGS[@]}" --out "$OUT/s" "$@" >/dev/null 2>&1
+    t1=$(date +%s%N)
+    w=$(awk -v a="$t0" -v b="$t1" 'BEGIN{printf "%.4f", (b - a) / 1e9}')
     if awk "BEGIN{exit !($w < $bw)}"; then bw=$w; fi
   done
   echo "$bw"
 }
 w1=$(best -j1)
 wj=$(best -j"$J")
-awk -v a="$w1" -v b="$wj" -v j="$J" -v d="$D" 'BEGIN{printf "24 runs x %s s: -j1 %.2f s, -j%d %.2f s, speed-up %.2fx\n", d, a, j, b, a / b}'
+awk -v a="$w1" -v b="$wj" -v j="$J" -v d="$D" 'BEGIN{printf "24 runs x %s s: -j1 %.3f s, -j%d %.3f s, speed-up %.2fx\n", d, a, j, b, a / b}'

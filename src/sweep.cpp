@@ -1,5 +1,6 @@
 #include "tractionlab/sweep.hpp"
 
+#include <poll.h>
 #include <sched.h>
 #include <signal.h>
 #include <sys/types.h>
@@ -459,20 +460,68 @@ bool run_complete(const std::string& out, const std::string& id) {
 
 namespace {
 
-[[noreturn]] void child_run(const SweepSpec& spec, const std::string& text, const RunSpec& run, const fs::path& dir,
-                            bool csv) {
-  int code = 4;
+// One run inside a worker process: the scenario with the run's overrides, its
+// folder written by run_to_dir (summary.json last, so a complete run is one with
+// a summary). Returns the run's status code (4: an exception, recorded in error.txt).
+int run_one(const SweepSpec& spec, const std::string& text, const RunSpec& run, const fs::path& dir, bool csv) {
   try {
     std::vector<Override> ov = spec.sets;
     for (auto& o : run.overrides()) ov.push_back(o);
     const Scenario sc = load_scenario_text(text, spec.file, ov);
-    code = static_cast<int>(run_to_dir(sc, dir.string(), csv).status);
+    return static_cast<int>(run_to_dir(sc, dir.string(), csv).status);
   } catch (const std::exception& e) {
     std::ofstream((dir / "error.txt").string(), std::ios::trunc) << one_line(e.what()) << "\n";
   } catch (...) {
     std::ofstream((dir / "error.txt").string(), std::ios::trunc) << "unknown exception\n";
   }
-  ::_exit(code);  // no atexit handlers or static destructors of the parent's copy
+  return 4;
+}
+
+bool write_all(int fd, const void* p, std::size_t n) {
+  const char* c = static_cast<const char*>(p);
+  while (n > 0) {
+    const ssize_t w = ::write(fd, c, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    c += w;
+    n -= static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+bool read_all(int fd, void* p, std::size_t n) {
+  char* c = static_cast<char*>(p);
+  while (n > 0) {
+    const ssize_t r = ::read(fd, c, n);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    c += r;
+    n -= static_cast<std::size_t>(r);
+  }
+  return true;
+}
+
+// A worker: a process forked from the sweep that runs one run after another, the
+// positions handed to it over a pipe, each answered with the run's status byte.
+// A run that crashes takes its worker with it and no other run; the sweep starts
+// another worker. (A process a run cost ~10 ms of fork, page faults and symbol
+// binding on this machine, ten times the paper scenario's physics.)
+struct Worker {
+  pid_t pid = -1;
+  int to = -1, from = -1;               // the parent's ends of the two pipes
+  std::optional<std::size_t> current;  // the position it is running
+};
+
+[[noreturn]] void worker_loop(const SweepSpec& spec, const std::string& text, const std::vector<RunSpec>& runs,
+                              const fs::path& runs_dir, bool csv, int in, int out) {
+  for (;;) {
+    std::uint64_t pos = 0;
+    if (!read_all(in, &pos, sizeof pos)) ::_exit(0);  // the sweep is done (or gone)
+    const RunSpec& r = runs[static_cast<std::size_t>(pos)];
+    const unsigned char code = static_cast<unsigned char>(run_one(spec, text, r, runs_dir / r.id, csv));
+    std::cout.flush();
+    if (!write_all(out, &code, 1)) ::_exit(0);
+  }
 }
 
 }  // namespace
@@ -487,48 +536,117 @@ ExecReport execute(const SweepSpec& spec, const std::string& scenario_text, cons
     if (run_complete(out, runs[p].id)) ++rep.skipped;
     else todo.push_back(p);
   }
-  std::map<pid_t, std::size_t> running;
+  const std::size_t jobs = std::min(static_cast<std::size_t>(std::max(1, opt.jobs)), std::max<std::size_t>(todo.size(), 1));
+  std::vector<Worker> workers(jobs);
+  // A worker that died leaves a pipe without a reader: writing to it must fail
+  // with EPIPE here, not end the sweep with SIGPIPE. Restored on the way out.
+  struct IgnorePipe {
+    struct sigaction old {};
+    IgnorePipe() {
+      struct sigaction sa {};
+      sa.sa_handler = SIG_IGN;
+      ::sigaction(SIGPIPE, &sa, &old);
+    }
+    ~IgnorePipe() { ::sigaction(SIGPIPE, &old, nullptr); }
+  } ignore_pipe;
   std::size_t next = 0, done = 0;
-  const std::size_t jobs = static_cast<std::size_t>(std::max(1, opt.jobs));
-  while (next < todo.size() || !running.empty()) {
-    while (running.size() < jobs && next < todo.size()) {
-      const RunSpec& r = runs[todo[next]];
-      const fs::path dir = runs_dir / r.id;
-      fs::create_directories(dir);
-      std::error_code ec;
-      fs::remove(dir / "error.txt", ec);  // a retried run starts clean
-      std::cout.flush();
-      std::cerr.flush();
-      std::fflush(nullptr);
-      const pid_t pid = ::fork();
-      if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-      if (pid == 0) child_run(spec, scenario_text, r, dir, opt.csv);
-      running[pid] = todo[next++];
+
+  auto close_fd = [](int& fd) {
+    if (fd >= 0) ::close(fd);
+    fd = -1;
+  };
+  auto start = [&](Worker& w) {
+    int down[2], up[2];
+    if (::pipe(down) != 0 || ::pipe(up) != 0) throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+    if (pid == 0) {
+      for (Worker& o : workers) {  // the other workers' pipes: a copy held here would keep them from seeing EOF
+        if (o.to >= 0) ::close(o.to);
+        if (o.from >= 0) ::close(o.from);
+      }
+      ::close(down[1]);
+      ::close(up[0]);
+      worker_loop(spec, scenario_text, runs, runs_dir, opt.csv, down[0], up[1]);
     }
-    int st = 0;
-    const pid_t pid = ::waitpid(-1, &st, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error(std::string("waitpid failed: ") + std::strerror(errno));
+    ::close(down[0]);
+    ::close(up[1]);
+    w.pid = pid;
+    w.to = down[1];
+    w.from = up[0];
+    w.current.reset();
+  };
+  auto assign = [&](Worker& w) {
+    if (next >= todo.size()) {
+      close_fd(w.to);  // nothing left: the worker reads EOF and exits
+      return;
     }
-    auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const RunSpec& r = runs[it->second];
-    running.erase(it);
+    const std::size_t p = todo[next++];
+    const fs::path dir = runs_dir / runs[p].id;
+    fs::create_directories(dir);
+    std::error_code ec;
+    fs::remove(dir / "error.txt", ec);  // a retried run starts clean
+    if (w.pid < 0) start(w);
+    w.current = p;
+    const std::uint64_t pos = p;
+    if (!write_all(w.to, &pos, sizeof pos)) close_fd(w.to);  // it died: reaped below, the run recorded as failed
+  };
+  auto finish = [&](std::size_t p, const std::string& why_if_missing) {
     ++done;
     ++rep.ran;
+    const RunSpec& r = runs[p];
     const fs::path dir = runs_dir / r.id;
     if (!run_complete(out, r.id)) {
       ++rep.failed;
       std::error_code ec;
-      if (!fs::exists(dir / "error.txt", ec)) {
-        std::string why = WIFSIGNALED(st) ? std::string("terminated by signal ") + std::to_string(WTERMSIG(st)) + " (" +
-                                                signal_name(WTERMSIG(st)) + ")"
-                                          : "exit status " + std::to_string(WEXITSTATUS(st)) + " without a summary";
-        std::ofstream((dir / "error.txt").string(), std::ios::trunc) << why << "\n";
-      }
+      if (!fs::exists(dir / "error.txt", ec)) std::ofstream((dir / "error.txt").string(), std::ios::trunc) << why_if_missing << "\n";
     }
     if (opt.progress) opt.progress(done, todo.size(), rep.failed, r.id);
+  };
+
+  for (Worker& w : workers) assign(w);
+  for (;;) {
+    std::vector<pollfd> fds;
+    std::vector<Worker*> who;
+    for (Worker& w : workers)
+      if (w.from >= 0) {
+        fds.push_back(pollfd{w.from, POLLIN, 0});
+        who.push_back(&w);
+      }
+    if (fds.empty()) break;
+    if (::poll(fds.data(), fds.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(std::string("poll failed: ") + std::strerror(errno));
+    }
+    for (std::size_t i = 0; i < fds.size(); ++i) {
+      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      Worker& w = *who[i];
+      unsigned char code = 0;
+      if (read_all(w.from, &code, 1)) {
+        if (w.current) finish(*w.current, "exit status " + std::to_string(code) + " without a summary");
+        w.current.reset();
+        assign(w);
+        continue;
+      }
+      // EOF: the worker exited (no runs left) or died in the middle of a run.
+      close_fd(w.from);
+      close_fd(w.to);
+      int st = 0;
+      while (::waitpid(w.pid, &st, 0) < 0 && errno == EINTR) {
+      }
+      w.pid = -1;
+      if (w.current) {
+        const std::size_t p = *w.current;
+        w.current.reset();
+        finish(p, WIFSIGNALED(st) ? std::string("terminated by signal ") + std::to_string(WTERMSIG(st)) + " (" +
+                                        signal_name(WTERMSIG(st)) + ")"
+                                  : "exit status " + std::to_string(WEXITSTATUS(st)) + " without a summary");
+        assign(w);  // a new worker for what is left
+      }
+    }
   }
   return rep;
 }

@@ -122,6 +122,16 @@ grep -q '^p0001,0,2,ok,' "$W/failing/sweep.csv" || fail "failing: p0001 did not 
 grep -q '^p0002,0,3,error,.*cannot write' "$W/failing/sweep.csv" || fail "failing: p0002 row $(grep '^p0002' "$W/failing/sweep.csv")"
 [ -f "$W/failing/runs/p0002/error.txt" ] || fail "failing: no error.txt"
 
+# Runs share worker processes (one run after another): a run's time series from a
+# sweep of -j1 (so the last run's worker has run all the others first) equals the
+# same scenario run alone, byte for byte.
+"$TL" sweep "$PAPER" --out "$W/shared-worker" --grid road.mu=0.3,0.6,0.9 --set sim.duration=1.5 --csv --no-plots -j1 --quiet ||
+  fail "shared worker: exit $?"
+"$TL" run "$PAPER" --set road.mu=0.9 --set sim.duration=1.5 --out "$W/alone" --quiet --no-plots ||
+  fail "alone: exit $?"
+cmp "$W/shared-worker/runs/p0002/timeseries.csv" "$W/alone/timeseries.csv" ||
+  fail "a run in a worker after two others differs from the same run alone"
+
 # Monte Carlo samples with a seed: the same seed gives the same table.
 MC=(--samples 4 --seed 11 --vary "vehicle.mass=uniform(350,450)" --vary "controller.model_error=normal(0.25,0.05)" --set sim.duration=1.5 --no-plots -j2 --quiet)
 "$TL" sweep "$PAPER" --out "$W/mc1" "${MC[@]}" || fail "mc: exit $?"
