@@ -111,6 +111,30 @@ else
   fail "kill: $n_done of 8 runs complete at the kill (expected 2..7: the runs were too fast or too slow to interrupt)"
 fi
 
+# A worker killed in the middle of a run: that run is recorded with the signal, a new
+# worker runs the rest, the sweep exits 1; the rerun completes it to the reference table.
+"$TL" sweep "$PAPER" --out "$W/workerkill" "${KAXES[@]}" -j1 &
+spid=$!
+for _ in $(seq 400); do
+  n=$(ls "$W"/workerkill/runs/*/summary.json 2>/dev/null | wc -l)
+  [ "$n" -ge 1 ] && break
+  sleep 0.01
+done
+pkill -KILL -P "$spid" 2>/dev/null
+wait "$spid"
+rc=$?
+nerr=$(ls "$W"/workerkill/runs/*/error.txt 2>/dev/null | wc -l)
+ndone=$(ls "$W"/workerkill/runs/*/summary.json 2>/dev/null | wc -l)
+if [ "$nerr" -eq 1 ]; then
+  [ $rc -eq 1 ] || fail "worker kill: exit $rc, expected 1"
+  grep -q "terminated by signal 9 " "$W"/workerkill/runs/*/error.txt || fail "worker kill: $(cat "$W"/workerkill/runs/*/error.txt)"
+  [ "$ndone" -eq 7 ] || fail "worker kill: $ndone runs complete, expected the other 7"
+  "$TL" sweep "$PAPER" --out "$W/workerkill" "${KAXES[@]}" -j2 >/dev/null 2>&1 || fail "worker kill: rerun exit $?"
+  cmp "$W/kref/sweep.csv" "$W/workerkill/sweep.csv" || fail "worker kill: the completed sweep differs from the reference"
+else
+  fail "worker kill: $nerr runs with an error, expected 1 (the kill came between runs or after the last: $ndone complete)"
+fi
+
 # Failing runs: an expectation that fails at one grid value (recorded as data), and a run
 # whose folder cannot be written (an error recorded in error.txt); the others go on.
 mkdir -p "$W/failing/runs/p0002/summary.json.part"  # a directory where the run must write a file
