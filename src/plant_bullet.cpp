@@ -56,6 +56,24 @@ void set_state(PlantState& s, const QuarterCarParams& p, const ContactState& ts,
   w.position = {hub.x(), hub.y(), hub.z()};
 }
 
+// F_z of the vertical tire spring and damper for a deflection (m) and its rate
+// (m/s, compression positive); the tire never pulls.
+double tire_load(const QuarterCarParams& p, double deflection, double rate) {
+  return deflection > 0.0 ? std::max(0.0, p.kz * deflection + p.cz * rate) : 0.0;
+}
+
+// The tick's forces on the wheel body: F_x at the effective rolling radius below
+// the hub along the road normal (so the wheel's moment -r F_x comes from the
+// geometry), F_z along the normal, -F_rr (the paper's form) plus other_fx (N, +x)
+// at the hub, and the axle torque: drive, viscous friction, the rolling-resistance
+// moment and the brake.
+void apply_to_wheel(btRigidBody& wheel, const QuarterCarParams& p, const ContactForces& f, const btVector3& normal,
+                    double fz, double other_fx, double drive, double omega) {
+  wheel.applyForce(btVector3(f.fx, 0, 0), -normal * p.radius);
+  wheel.applyCentralForce(normal * fz + btVector3(-f.f_rr_vehicle + other_fx, 0, 0));
+  wheel.applyTorque(btVector3(0, drive - p.viscous * omega - p.radius * f.f_rr + f.brake, 0));
+}
+
 // After a tick of dt: the time, the acceleration over it and the tick's forces.
 void record_tick(PlantState& s, const ContactForces& f, double fz, double mu, double v_before, double dt) {
   s.t += dt;
@@ -172,21 +190,15 @@ void ReducedQuarterCar::step(std::span<const WheelActuation> acts, double /*stee
   if (along >= 0.0 && along <= r + 0.5) {
     contact = hub - btVector3(0, 0, along);
     const double deflection = r - height;
-    const double rate = -hub_vel.dot(normal);  // compression rate, m/s
-    if (deflection > 0.0) fz = std::max(0.0, p_.kz * deflection + p_.cz * rate);
+    fz = tire_load(p_, deflection, -hub_vel.dot(normal));
   }
 
   // 3. Tire, rolling resistance, drag, brake.
   const double mu = road_.mu(s_.t, contact.x());
   const ContactForces f = force_element(p_, ts_, hub_vel.x(), omega, fz, mu, act.brake_torque, act.drive_torque, dt);
 
-  // 4. Apply. F_x at the effective rolling radius below the hub gives the wheel
-  // the moment -r F_x about +y through the geometry.
-  const btVector3 patch_rel = -normal * r;
-  wheel_->applyForce(btVector3(f.fx, 0, 0), patch_rel);
-  wheel_->applyCentralForce(normal * fz + btVector3(-f.f_rr_vehicle - f.f_air, 0, 0));
-  const double wheel_torque = act.drive_torque - p_.viscous * omega - r * f.f_rr + f.brake;
-  wheel_->applyTorque(btVector3(0, wheel_torque, 0));
+  // 4. Apply; the drag too (the body carries the chassis).
+  apply_to_wheel(*wheel_, p_, f, normal, fz, -f.f_air, act.drive_torque, omega);
 
   // 5. Integrate: forces to velocities, velocities to the transform.
   const double v_before = hub_vel.x();
@@ -320,21 +332,15 @@ void BulletQuarterCar::step(std::span<const WheelActuation> acts, double /*steer
     normal = ray.m_hitNormalWorld;
     contact = ray.m_hitPointWorld;
     const double deflection = r - (hub - contact).dot(normal);
-    const double rate = -hub_vel.dot(normal);  // compression rate, m/s
-    if (deflection > 0.0) fz = std::max(0.0, p_.kz * deflection + p_.cz * rate);
+    fz = tire_load(p_, deflection, -hub_vel.dot(normal));
   }
 
   // 3. Tire, rolling resistance, drag, brake.
   const double mu = road_.mu(s_.t, contact.x());
   const ContactForces f = force_element(p_, ts_, hub_vel.x(), omega, fz, mu, act.brake_torque, act.drive_torque, dt);
 
-  // 4. Apply. F_x at the effective rolling radius below the hub gives the wheel
-  // the moment -r F_x about +y through the geometry.
-  const btVector3 patch_rel = -normal * r;
-  wheel_->applyForce(btVector3(f.fx, 0, 0), patch_rel);
-  wheel_->applyCentralForce(normal * fz + btVector3(-f.f_rr_vehicle, 0, 0));
-  const double wheel_torque = act.drive_torque - p_.viscous * omega - r * f.f_rr + f.brake;
-  wheel_->applyTorque(btVector3(0, wheel_torque, 0));
+  // 4. Apply; the drag on the chassis, the reactions of drive and brake too.
+  apply_to_wheel(*wheel_, p_, f, normal, fz, 0.0, act.drive_torque, omega);
   chassis_->applyTorque(btVector3(0, -(act.drive_torque + f.brake), 0));  // reactions (no chassis pitch here)
   chassis_->applyCentralForce(btVector3(-f.f_air, 0, 0));
 

@@ -83,6 +83,14 @@ cmp "$W/single/sweep.csv" "$W/resume/sweep.csv" || fail "resumed sweep differs f
 "$TL" sweep "$PAPER" --out "$W/resume" --grid road.mu=0.3,0.5 --set sim.duration=1.5 --quiet 2>"$W/other.log"
 [ $? -eq 2 ] && grep -q "describes a different sweep" "$W/other.log" || fail "resume: a different sweep in the same folder was not refused"
 
+# Poll a sweep folder until N runs are complete (at most 400 polls of PERIOD s).
+wait_complete() {  # dir n period
+  for _ in $(seq 400); do
+    [ "$(ls "$1"/runs/*/summary.json 2>/dev/null | wc -l)" -ge "$2" ] && return
+    sleep "$3"
+  done
+}
+
 # Resume after a real kill: SIGKILL the sweep (the parent frozen first, then its running
 # child, then the parent) once some runs are complete; the rerun must not redo them and
 # must end with the same table as an uninterrupted sweep.
@@ -91,11 +99,7 @@ KAXES=(--grid road.mu=0.3,0.5,0.7,0.9 --grid controller.model_error=0,0.5 --set 
 "$TL" sweep "$PAPER" --out "$W/kref" "${KAXES[@]}" -j2 || fail "kill: reference sweep exit $?"
 "$TL" sweep "$PAPER" --out "$W/killed" "${KAXES[@]}" -j1 &
 kpid=$!
-for _ in $(seq 400); do
-  n=$(ls "$W"/killed/runs/*/summary.json 2>/dev/null | wc -l)
-  [ "$n" -ge 2 ] && break
-  sleep 0.02
-done
+wait_complete "$W/killed" 2 0.02
 kill -STOP "$kpid" 2>/dev/null
 pkill -KILL -P "$kpid" 2>/dev/null
 kill -KILL "$kpid" 2>/dev/null
@@ -115,11 +119,7 @@ fi
 # worker runs the rest, the sweep exits 1; the rerun completes it to the reference table.
 "$TL" sweep "$PAPER" --out "$W/workerkill" "${KAXES[@]}" -j1 &
 spid=$!
-for _ in $(seq 400); do
-  n=$(ls "$W"/workerkill/runs/*/summary.json 2>/dev/null | wc -l)
-  [ "$n" -ge 1 ] && break
-  sleep 0.01
-done
+wait_complete "$W/workerkill" 1 0.01
 pkill -KILL -P "$spid" 2>/dev/null
 wait "$spid"
 rc=$?
