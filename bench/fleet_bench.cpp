@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "tractionlab/car_fleet.hpp"
-#include "tractionlab/driver.hpp"
-#include "tractionlab/plant.hpp"
-#include "tractionlab/scenario.hpp"
-#include "tractionlab/simulation.hpp"
+#include "tractionlab/plant/car_fleet.hpp"
+#include "tractionlab/sim/driver.hpp"
+#include "tractionlab/plant/plant.hpp"
+#include "tractionlab/scenario/scenario.hpp"
+#include "tractionlab/sim/simulation.hpp"
 
 namespace {
 

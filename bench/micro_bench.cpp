@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "tractionlab/controllers/adaptive_smc.hpp"
-#include "tractionlab/plant.hpp"
-#include "tractionlab/scenario.hpp"
-#include "tractionlab/simulation.hpp"
+#include "tractionlab/plant/plant.hpp"
+#include "tractionlab/scenario/scenario.hpp"
+#include "tractionlab/sim/simulation.hpp"
 #include "tractionlab/tire/combined.hpp"
 #include "tractionlab/tire/magic_formula.hpp"
 

@@ -1,19 +1,19 @@
-# The simulation core: the only code that includes Bullet (plant_bullet.cpp).
+# The simulation core. Only plant/ includes Bullet.
 add_library(tl_core
-  schedule.cpp
-  scenario.cpp
-  quarter_car.cpp
-  plant.cpp
-  plant_ode.cpp
-  plant_bullet.cpp
-  plant_car.cpp
-  metrics.cpp
-  simulation.cpp
-  csv_writer.cpp
-  driver.cpp
-  adhesion.cpp
-  output.cpp
-  sweep.cpp
+  scenario/schedule.cpp
+  scenario/scenario.cpp
+  plant/plant.cpp
+  plant/quarter_car.cpp
+  plant/reference_plant.cpp
+  plant/bullet_quarter_car.cpp
+  plant/bullet_car.cpp
+  sim/driver.cpp
+  sim/metrics.cpp
+  sim/simulation.cpp
+  run/csv_writer.cpp
+  run/output.cpp
+  study/adhesion.cpp
+  study/sweep.cpp
 )
 target_include_directories(tl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tl_core PUBLIC tl_tire tl_controllers PRIVATE PkgConfig::BULLET yaml-cpp tl_warnings)

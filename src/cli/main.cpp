@@ -12,9 +12,9 @@
 
 #include "frames.hpp"
 
-#include "tractionlab/output.hpp"
-#include "tractionlab/scenario.hpp"
-#include "tractionlab/simulation.hpp"
+#include "tractionlab/run/output.hpp"
+#include "tractionlab/scenario/scenario.hpp"
+#include "tractionlab/sim/simulation.hpp"
 
 namespace fs = std::filesystem;
 

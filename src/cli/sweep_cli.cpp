@@ -1,4 +1,4 @@
-// tractionlab sweep / merge: the command-line side of src/sweep.cpp.
+// tractionlab sweep / merge: the command-line side of src/study/sweep.cpp.
 //   tractionlab sweep FILE [--out DIR] [--grid key=a:b:step | --grid key=v1,v2,...]...
 //                     [--samples N --seed S --vary key=uniform(a,b)|normal(m,s)|choice(v1,...)]...
 //                     [--set key=value]... [--compare] [-j N] [--shard I/N] [--csv] [--metric NAME]...
@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "tractionlab/output.hpp"
-#include "tractionlab/scenario.hpp"
-#include "tractionlab/sweep.hpp"
+#include "tractionlab/run/output.hpp"
+#include "tractionlab/scenario/scenario.hpp"
+#include "tractionlab/study/sweep.hpp"
 
 namespace fs = std::filesystem;
 namespace sw = tl::sweep;

@@ -10,8 +10,8 @@
 #include <ostream>
 #include <streambuf>
 
-#include "tractionlab/scenario.hpp"
-#include "tractionlab/simulation.hpp"
+#include "tractionlab/scenario/scenario.hpp"
+#include "tractionlab/sim/simulation.hpp"
 
 namespace {
 std::atomic<long> g_allocs{0};

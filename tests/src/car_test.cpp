@@ -5,9 +5,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "tractionlab/car_fleet.hpp"
-#include "tractionlab/plant.hpp"
-#include "tractionlab/simulation.hpp"
+#include "tractionlab/plant/car_fleet.hpp"
+#include "tractionlab/plant/plant.hpp"
+#include "tractionlab/sim/simulation.hpp"
 
 namespace tl {
 namespace {

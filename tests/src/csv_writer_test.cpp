@@ -7,7 +7,7 @@
 #include <random>
 #include <sstream>
 
-#include "tractionlab/csv_writer.hpp"
+#include "tractionlab/run/csv_writer.hpp"
 
 namespace tl {
 namespace {

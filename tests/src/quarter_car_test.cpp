@@ -1,13 +1,13 @@
 // The quarter car's force element and friction brake, and the Bullet plant
 // against analytic cases and against the reference ODE plant.
-#include "tractionlab/quarter_car.hpp"
+#include "tractionlab/plant/quarter_car.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "tractionlab/plant.hpp"
-#include "tractionlab/scenario.hpp"
+#include "tractionlab/plant/plant.hpp"
+#include "tractionlab/scenario/scenario.hpp"
 
 namespace tl {
 namespace {

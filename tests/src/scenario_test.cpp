@@ -1,5 +1,5 @@
 // Scenario loading: every bad input names FILE:LINE:COL and what was expected.
-#include "tractionlab/scenario.hpp"
+#include "tractionlab/scenario/scenario.hpp"
 
 #include <gtest/gtest.h>
 

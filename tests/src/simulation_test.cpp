@@ -1,5 +1,5 @@
 // Whole runs: the paper's claims, the plants against each other, determinism.
-#include "tractionlab/simulation.hpp"
+#include "tractionlab/sim/simulation.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Sweep expansion: grid ranges and lists, distributions with seeds, stable ids,
 // shards, and the messages for bad sweep input.
-#include "tractionlab/sweep.hpp"
+#include "tractionlab/study/sweep.hpp"
 
 #include <gtest/gtest.h>
 

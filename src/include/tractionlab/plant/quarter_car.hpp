@@ -12,7 +12,7 @@
 // rest is not pushed backwards.
 #pragma once
 
-#include "tractionlab/scenario.hpp"
+#include "tractionlab/scenario/scenario.hpp"
 #include "tractionlab/tire/magic_formula.hpp"
 #include "tractionlab/tire/transient.hpp"
 

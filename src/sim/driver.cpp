@@ -1,4 +1,4 @@
-#include "tractionlab/driver.hpp"
+#include "tractionlab/sim/driver.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "tractionlab/plant.hpp"
+#include "tractionlab/plant/plant.hpp"
 
 #include "plants.hpp"
 

@@ -1,6 +1,6 @@
-#include "tractionlab/output.hpp"
+#include "tractionlab/run/output.hpp"
 
-#include "tractionlab/adhesion.hpp"
+#include "tractionlab/study/adhesion.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "tractionlab/metrics.hpp"
+#include "tractionlab/sim/metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "tractionlab/scenario.hpp"
+#include "tractionlab/scenario/scenario.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "tractionlab/metrics.hpp"
+#include "tractionlab/sim/metrics.hpp"
 
 namespace tl {
 namespace {

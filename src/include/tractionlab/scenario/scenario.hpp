@@ -13,8 +13,8 @@
 #include "tractionlab/controllers/adaptive_smc.hpp"
 #include "tractionlab/controllers/bang_bang.hpp"
 #include "tractionlab/controllers/rule_based.hpp"
-#include "tractionlab/road.hpp"
-#include "tractionlab/schedule.hpp"
+#include "tractionlab/scenario/road.hpp"
+#include "tractionlab/scenario/schedule.hpp"
 #include "tractionlab/tire/combined.hpp"
 #include "tractionlab/tire/lateral.hpp"
 #include "tractionlab/tire/magic_formula.hpp"
@@ -58,7 +58,7 @@ struct CarSpec {
   double awd_front_share = 0.5;     ///< awd: share of the engine torque to the front axle, 1
   Schedule engine_torque = Schedule::constant(2500.0);  ///< total torque to the driven wheels at full throttle against speed, N m (x: m/s)
   double steering_ratio = 16.0;     ///< steering-wheel angle / road-wheel angle, 1
-  std::string wheel_joint = "lean";  ///< lean (4 rows, plant_car.cpp) | generic6dof (btGeneric6DofSpring2Constraint)
+  std::string wheel_joint = "lean";  ///< lean (4 rows, bullet_car.cpp) | generic6dof (btGeneric6DofSpring2Constraint)
   double max_steer = 0.6;           ///< road-wheel steer limit, rad
 };
 

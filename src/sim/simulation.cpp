@@ -1,4 +1,4 @@
-#include "tractionlab/simulation.hpp"
+#include "tractionlab/sim/simulation.hpp"
 
 #include <algorithm>
 #include <cassert>

@@ -27,7 +27,7 @@
 #include <utility>
 #include <vector>
 
-#include "tractionlab/scenario.hpp"
+#include "tractionlab/scenario/scenario.hpp"
 
 namespace tl::sweep {
 

@@ -1,4 +1,4 @@
-#include "tractionlab/csv_writer.hpp"
+#include "tractionlab/run/csv_writer.hpp"
 
 #include <algorithm>
 #include <charconv>

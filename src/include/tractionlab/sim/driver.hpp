@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "tractionlab/plant.hpp"
-#include "tractionlab/scenario.hpp"
+#include "tractionlab/plant/plant.hpp"
+#include "tractionlab/scenario/scenario.hpp"
 
 namespace tl {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "tractionlab/schedule.hpp"
+#include "tractionlab/scenario/schedule.hpp"
 
 namespace tl {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tractionlab/simulation.hpp"
+#include "tractionlab/sim/simulation.hpp"
 
 namespace tl {
 

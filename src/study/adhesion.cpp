@@ -1,8 +1,8 @@
-#include "tractionlab/adhesion.hpp"
+#include "tractionlab/study/adhesion.hpp"
 
 #include <cmath>
 
-#include "tractionlab/simulation.hpp"
+#include "tractionlab/sim/simulation.hpp"
 
 namespace tl {
 namespace {

@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "plants.hpp"
-#include "tractionlab/car_fleet.hpp"
+#include "tractionlab/plant/car_fleet.hpp"
 #include "tractionlab/tire/combined.hpp"
 
 namespace tl {
@@ -156,7 +156,7 @@ class IslandRecorder final : public btSequentialImpulseConstraintSolver {
   std::vector<Island> islands_;
 };
 
-// The cars' world, lean after its first step, as the quarter car's (plant_bullet.cpp):
+// The cars' world, lean after its first step, as the quarter car's (bullet_quarter_car.cpp):
 // the cars collide with nothing (tires are force elements, the rays are cast against
 // each car's road object directly), so no AABB update, broadphase, narrowphase,
 // predictive contacts or island building; the islands the first, full step handed

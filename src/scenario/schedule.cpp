@@ -1,4 +1,4 @@
-#include "tractionlab/schedule.hpp"
+#include "tractionlab/scenario/schedule.hpp"
 
 #include <algorithm>
 

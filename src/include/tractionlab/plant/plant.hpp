@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "tractionlab/road.hpp"
-#include "tractionlab/scenario.hpp"
+#include "tractionlab/scenario/road.hpp"
+#include "tractionlab/scenario/scenario.hpp"
 #include "tractionlab/tire/transient.hpp"
 
 namespace tl {

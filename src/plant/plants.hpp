@@ -3,8 +3,8 @@
 
 #include <memory>
 
-#include "tractionlab/plant.hpp"
-#include "tractionlab/quarter_car.hpp"
+#include "tractionlab/plant/plant.hpp"
+#include "tractionlab/plant/quarter_car.hpp"
 
 namespace tl {
 

@@ -15,7 +15,7 @@
 
 #include <optional>
 
-#include "tractionlab/scenario.hpp"
+#include "tractionlab/scenario/scenario.hpp"
 
 namespace tl {
 

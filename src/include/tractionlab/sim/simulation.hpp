@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "tractionlab/csv_writer.hpp"
+#include "tractionlab/run/csv_writer.hpp"
 #include "tractionlab/controllers/controller.hpp"
-#include "tractionlab/driver.hpp"
-#include "tractionlab/metrics.hpp"
-#include "tractionlab/plant.hpp"
-#include "tractionlab/scenario.hpp"
+#include "tractionlab/sim/driver.hpp"
+#include "tractionlab/sim/metrics.hpp"
+#include "tractionlab/plant/plant.hpp"
+#include "tractionlab/scenario/scenario.hpp"
 
 namespace tl {
 

@@ -1,4 +1,4 @@
-#include "tractionlab/quarter_car.hpp"
+#include "tractionlab/plant/quarter_car.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "tractionlab/sweep.hpp"
+#include "tractionlab/study/sweep.hpp"
 
 #include <poll.h>
 #include <sched.h>
@@ -22,8 +22,8 @@
 #include <set>
 #include <sstream>
 
-#include "tractionlab/metrics.hpp"
-#include "tractionlab/output.hpp"
+#include "tractionlab/sim/metrics.hpp"
+#include "tractionlab/run/output.hpp"
 
 namespace fs = std::filesystem;
 

@@ -8,8 +8,8 @@
 #include <memory>
 #include <span>
 
-#include "tractionlab/plant.hpp"
-#include "tractionlab/scenario.hpp"
+#include "tractionlab/plant/plant.hpp"
+#include "tractionlab/scenario/scenario.hpp"
 
 namespace tl {
 
