@@ -51,6 +51,7 @@ if(BUILD_TESTING)
   # Every YAML file under scenarios/ is one CTest test: `tractionlab run FILE`,
   # passing when every `expect:` bound holds (exit 0).
   file(GLOB_RECURSE TL_SCENARIOS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.yaml")
+  list(FILTER TL_SCENARIOS EXCLUDE REGEX "/scenarios/presets/")  # presets are data, not tests
   foreach(scn IN LISTS TL_SCENARIOS)
     file(RELATIVE_PATH rel "${CMAKE_CURRENT_SOURCE_DIR}/scenarios" "${scn}")
     string(REGEX REPLACE "\\.yaml$" "" name "${rel}")

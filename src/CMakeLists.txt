@@ -1,7 +1,27 @@
 # The simulation core. Only plant/ includes Bullet.
+# Presets are data (scenarios/presets/<kind>/<name>.yaml), built into the executable.
+file(GLOB TL_PRESETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/presets/*/*.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TL_PRESETS})
+set(TL_PRESET_ROWS "")
+foreach(p IN LISTS TL_PRESETS)
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/scenarios/presets ${p})
+  string(REGEX REPLACE "\\.yaml$" "" key ${rel})
+  file(READ ${p} text)
+  string(APPEND TL_PRESET_ROWS "  {\"${key}\", R\"tlpreset(${text})tlpreset\"},\n")
+endforeach()
+configure_file(scenario/presets_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/presets_data.cpp @ONLY)
+
 add_library(tl_core
   scenario/schedule.cpp
-  scenario/scenario.cpp
+  scenario/reader.cpp
+  scenario/field_reader.cpp
+  scenario/loader.cpp
+  scenario/rules.cpp
+  scenario/presets.cpp
+  scenario/registry.cpp
+  scenario/schema.cpp
+  scenario/validate.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/presets_data.cpp
   plant/plant.cpp
   plant/quarter_car.cpp
   plant/reference_plant.cpp

@@ -14,7 +14,7 @@ render::VehicleSnapshot snapshot(const Simulation& sim, const std::string& label
   render::VehicleSnapshot v;
   v.label = label;
   v.t = s.t;
-  const bool car = sc.vehicle.model == "car";
+  const bool car = sc.car();
   v.chassis_position = {s.x, s.y, car ? s.z : s.z};
   v.chassis_orientation = s.orientation;
   if (car) v.chassis_size = {sc.vehicle.car.body_length, sc.vehicle.car.body_width, sc.vehicle.car.body_height};

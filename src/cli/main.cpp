@@ -13,6 +13,7 @@
 #include "frames.hpp"
 
 #include "tractionlab/run/output.hpp"
+#include "tractionlab/scenario/registry.hpp"
 #include "tractionlab/scenario/scenario.hpp"
 #include "tractionlab/sim/simulation.hpp"
 
@@ -82,8 +83,8 @@ Args parse(int argc, char** argv) {
     else if (s == "--controllers" && a.command == "compare") {
       std::stringstream ss(value("--controllers"));
       for (std::string c; std::getline(ss, c, ',');) {
-        if (c != "none" && c != "adaptive_smc" && c != "bang_bang" && c != "rule_based")
-          throw UsageError("--controllers: unknown controller '" + c + "' (expected adaptive_smc, bang_bang, rule_based, none)");
+        if (!tl::controller_named(c))
+          throw UsageError("--controllers: unknown controller '" + c + "' (expected " + tl::controller_list() + ")");
         a.controllers.push_back(c);
       }
       if (a.controllers.empty()) throw UsageError("--controllers needs a comma-separated list");
@@ -161,7 +162,7 @@ void report_failures(const tl::Scenario& sc, const tl::RunResult& r) {
 
 int cmd_run(const Args& a, const tl::Scenario& sc) {
   const fs::path dir = a.out.empty() ? fs::path("results") / sc.name : fs::path(a.out);
-  const tl::RunResult r = run_lockstep({sc}, {dir}, {sc.controller.type}, a.csv, frame_request(a, sc, dir)).front();
+  const tl::RunResult r = run_lockstep({sc}, {dir}, {tl::name_of(sc.controller.type)}, a.csv, frame_request(a, sc, dir)).front();
   if (!a.quiet || r.status != tl::RunStatus::Ok) std::cout << tl::summary_table(sc, r);
   if (!a.quiet) std::cout << "  output: " << dir.string() << "\n";
   report_failures(sc, r);
@@ -173,22 +174,22 @@ int cmd_compare(const Args& a, const tl::Scenario& base) {
   // Default: the scenario as written ("on") against controller.type none ("off").
   std::vector<tl::Scenario> scs;
   std::vector<std::string> labels, subdirs;
-  auto with_type = [&](const std::string& type) {
+  auto with_type = [&](tl::ControllerType type) {
     tl::Scenario s = base;
     s.controller.type = type;
     s.controller_rear.type = type;
     return s;
   };
   if (a.controllers.empty()) {
-    scs = {base, with_type("none")};
+    scs = {base, with_type(tl::ControllerType::None)};
     // ABS for a braking law, TCS for a traction-only one (slip_ref < 0).
-    const bool tcs = base.controller.type == "adaptive_smc" && !base.controller.smc.slip_ref_braking;
+    const bool tcs = base.controller.type == tl::ControllerType::AdaptiveSmc && !base.controller.smc.slip_ref_braking;
     const std::string what = tcs ? "TCS" : "ABS";
-    labels = {base.controller.type == "none" ? "as written" : what + " on (" + base.controller.type + ")", what + " off"};
+    labels = {base.controller.type == tl::ControllerType::None ? "as written" : what + " on (" + tl::name_of(base.controller.type) + ")", what + " off"};
     subdirs = {"on", "off"};
   } else {
     for (const auto& c : a.controllers) {
-      scs.push_back(with_type(c));
+      scs.push_back(with_type(*tl::controller_named(c)));
       labels.push_back(c);
       subdirs.push_back(c);
     }

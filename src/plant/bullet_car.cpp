@@ -314,7 +314,7 @@ BulletCar::BulletCar(const Scenario& sc, CarWorldContext* shared, double y_offse
   world_.setGravity(btVector3(0, 0, -g));
   // 5: with the lean joint the whole time series then equals a 50-iteration solve
   // to 1e-10 m (docs/benchmarks.md, tests/src/car_test.cpp); the 6-DOF joint keeps Bullet's 10.
-  world_.getSolverInfo().m_numIterations = sc.sim.solver_iterations.value_or(c.wheel_joint == "lean" ? 5 : 10);
+  world_.getSolverInfo().m_numIterations = sc.sim.solver_iterations.value_or(c.wheel_joint == tl::WheelJoint::Lean ? 5 : 10);
   // The road: a plane through the origin rising `grade` per metre along +x.
   const double theta = std::atan(road_.grade);
   const btVector3 n_road(-std::sin(theta), 0, std::cos(theta));
@@ -376,7 +376,7 @@ BulletCar::BulletCar(const Scenario& sc, CarWorldContext* shared, double y_offse
     w.frame_b = btTransform::getIdentity();
     // Rotation order X, Z, Y: the free spin (y) is the last angle, so it never meets the
     // +-90 degree singularity of the middle angle.
-    if (c.wheel_joint == "generic6dof") {
+    if (c.wheel_joint == tl::WheelJoint::Generic6Dof) {
       w.d6 = std::make_unique<btGeneric6DofSpring2Constraint>(*chassis_, *w.body, fa, w.frame_b, RO_XZY);
       w.d6->setLinearLowerLimit(btVector3(0, 0, -w.susp->travel_rebound));
       w.d6->setLinearUpperLimit(btVector3(0, 0, w.susp->travel_bump));
@@ -635,7 +635,7 @@ struct CarFleet::Impl {
 };
 
 CarFleet::CarFleet(const Scenario& sc, int n, double spacing) : impl_(std::make_unique<Impl>()) {
-  if (sc.vehicle.model != "car") throw std::invalid_argument("CarFleet: the scenario's vehicle.model must be car");
+  if (!sc.car()) throw std::invalid_argument("CarFleet: the scenario's vehicle.model must be car");
   for (int i = 0; i < n; ++i) impl_->cars.push_back(std::make_unique<BulletCar>(sc, &impl_->ctx, spacing * i));
 }
 

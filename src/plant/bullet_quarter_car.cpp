@@ -120,9 +120,9 @@ class LeanWorld final : public btDiscreteDynamicsWorld {
 };
 
 // Reduced coordinates: one body (see the top of the file).
-class ReducedQuarterCar final : public Plant {
+class BulletQuarterCar final : public Plant {
  public:
-  explicit ReducedQuarterCar(const Scenario& sc);
+  explicit BulletQuarterCar(const Scenario& sc);
   const PlantState& state() const override { return s_; }
   void step(std::span<const WheelActuation> act, double steer, double dt) override;
   std::string name() const override { return "bullet"; }
@@ -140,7 +140,7 @@ class ReducedQuarterCar final : public Plant {
   std::unique_ptr<btRigidBody> wheel_;
 };
 
-ReducedQuarterCar::ReducedQuarterCar(const Scenario& sc) : p_(quarter_car_params(sc)), road_(sc.road) {
+BulletQuarterCar::BulletQuarterCar(const Scenario& sc) : p_(quarter_car_params(sc)), road_(sc.road) {
   s_.wheels.resize(1);
   const double r = p_.radius;
   const double fz0 = p_.mass * p_.gravity;
@@ -168,12 +168,12 @@ ReducedQuarterCar::ReducedQuarterCar(const Scenario& sc) : p_(quarter_car_params
   read_state();
 }
 
-void ReducedQuarterCar::read_state() {
+void BulletQuarterCar::read_state() {
   const btVector3& xw = wheel_->getCenterOfMassPosition();
   set_state(s_, p_, ts_, xw.x(), xw.z() + hub_offset_, wheel_->getLinearVelocity().x(), wheel_->getAngularVelocity().y(), xw);
 }
 
-void ReducedQuarterCar::step(std::span<const WheelActuation> acts, double /*steer*/, double dt) {
+void BulletQuarterCar::step(std::span<const WheelActuation> acts, double /*steer*/, double dt) {
   const WheelActuation& act = acts[0];
   const btVector3 hub = wheel_->getCenterOfMassPosition();
   const btVector3 hub_vel = wheel_->getLinearVelocity();
@@ -214,10 +214,10 @@ void ReducedQuarterCar::step(std::span<const WheelActuation> acts, double /*stee
 }
 
 // The hinge formulation (see the top of the file).
-class BulletQuarterCar final : public Plant {
+class BulletHingeQuarterCar final : public Plant {
  public:
-  explicit BulletQuarterCar(const Scenario& sc);
-  ~BulletQuarterCar() override;
+  explicit BulletHingeQuarterCar(const Scenario& sc);
+  ~BulletHingeQuarterCar() override;
   const PlantState& state() const override { return s_; }
   void step(std::span<const WheelActuation> act, double steer, double dt) override;
   std::string name() const override { return "bullet_hinge"; }
@@ -243,7 +243,7 @@ class BulletQuarterCar final : public Plant {
   std::unique_ptr<btHingeConstraint> hinge_;
 };
 
-BulletQuarterCar::BulletQuarterCar(const Scenario& sc) : p_(quarter_car_params(sc)), road_(sc.road) {
+BulletHingeQuarterCar::BulletHingeQuarterCar(const Scenario& sc) : p_(quarter_car_params(sc)), road_(sc.road) {
   s_.wheels.resize(1);
   world_.setGravity(btVector3(0, 0, -p_.gravity));
   world_.getSolverInfo().m_numIterations = sc.sim.solver_iterations.value_or(10);
@@ -295,20 +295,20 @@ BulletQuarterCar::BulletQuarterCar(const Scenario& sc) : p_(quarter_car_params(s
   read_state();
 }
 
-BulletQuarterCar::~BulletQuarterCar() {
+BulletHingeQuarterCar::~BulletHingeQuarterCar() {
   world_.removeConstraint(hinge_.get());
   world_.removeRigidBody(wheel_.get());
   world_.removeRigidBody(chassis_.get());
   world_.removeRigidBody(road_body_.get());
 }
 
-void BulletQuarterCar::read_state() {
+void BulletHingeQuarterCar::read_state() {
   const btVector3 xc = chassis_->getCenterOfMassPosition();
   set_state(s_, p_, ts_, xc.x(), xc.z(), chassis_->getLinearVelocity().x(), wheel_->getAngularVelocity().y(),
             wheel_->getCenterOfMassPosition());
 }
 
-void BulletQuarterCar::step(std::span<const WheelActuation> acts, double /*steer*/, double dt) {
+void BulletHingeQuarterCar::step(std::span<const WheelActuation> acts, double /*steer*/, double dt) {
   const WheelActuation& act = acts[0];
   const btVector3 hub = wheel_->getCenterOfMassPosition();
   const btVector3 hub_vel = wheel_->getLinearVelocity();
@@ -354,9 +354,7 @@ void BulletQuarterCar::step(std::span<const WheelActuation> acts, double /*steer
 
 }  // namespace
 
-std::unique_ptr<Plant> make_bullet_quarter_car(const Scenario& sc) {
-  if (sc.sim.plant == "bullet_hinge") return std::make_unique<BulletQuarterCar>(sc);
-  return std::make_unique<ReducedQuarterCar>(sc);
-}
+std::unique_ptr<Plant> make_bullet_quarter_car(const Scenario& sc) { return std::make_unique<BulletQuarterCar>(sc); }
+std::unique_ptr<Plant> make_bullet_hinge_quarter_car(const Scenario& sc) { return std::make_unique<BulletHingeQuarterCar>(sc); }
 
 }  // namespace tl

@@ -8,12 +8,12 @@
 
 namespace tl {
 
-class OdePlant final : public Plant {
+class ReferenceQuarterCar final : public Plant {
  public:
-  explicit OdePlant(const Scenario& sc);
+  explicit ReferenceQuarterCar(const Scenario& sc);
   const PlantState& state() const override { return s_; }
   void step(std::span<const WheelActuation> act, double steer, double dt) override;
-  std::string name() const override { return "ode"; }
+  std::string name() const override { return "reference"; }
 
  private:
   QuarterCarParams p_;
@@ -22,7 +22,8 @@ class OdePlant final : public Plant {
   PlantState s_;
 };
 
-std::unique_ptr<Plant> make_bullet_quarter_car(const Scenario& sc);
+std::unique_ptr<Plant> make_bullet_quarter_car(const Scenario& sc);         // sim.plant: bullet
+std::unique_ptr<Plant> make_bullet_hinge_quarter_car(const Scenario& sc);   // sim.plant: bullet_hinge
 std::unique_ptr<Plant> make_bullet_car(const Scenario& sc);
 
 }  // namespace tl

@@ -8,7 +8,7 @@
 
 namespace tl {
 
-OdePlant::OdePlant(const Scenario& sc) : p_(quarter_car_params(sc)), road_(sc.road) {
+ReferenceQuarterCar::ReferenceQuarterCar(const Scenario& sc) : p_(quarter_car_params(sc)), road_(sc.road) {
   s_.wheels.resize(1);
   s_.v = sc.initial_speed;
   s_.wheels[0].omega = sc.initial_speed / p_.radius;
@@ -20,7 +20,7 @@ OdePlant::OdePlant(const Scenario& sc) : p_(quarter_car_params(sc)), road_(sc.ro
   s_.wheels[0].position = {0.0, 0.0, p_.radius};
 }
 
-void OdePlant::step(std::span<const WheelActuation> acts, double /*steer*/, double dt) {
+void ReferenceQuarterCar::step(std::span<const WheelActuation> acts, double /*steer*/, double dt) {
   const WheelActuation& act = acts[0];
   const double fz = p_.mass * p_.gravity;  // one wheel carries M: F_z = M g
   const double mu = road_.mu(s_.t, s_.x);

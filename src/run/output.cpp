@@ -1,3 +1,4 @@
+#include "tractionlab/scenario/registry.hpp"
 #include "tractionlab/run/output.hpp"
 
 #include "tractionlab/study/adhesion.hpp"
@@ -69,9 +70,9 @@ std::string summary_json(const Scenario& sc, const RunResult& r) {
   o << "{\n";
   o << "  \"scenario\": " << json_string(sc.name) << ",\n";
   o << "  \"file\": " << json_string(sc.file) << ",\n";
-  o << "  \"plant\": " << json_string(sc.sim.plant) << ",\n";
-  o << "  \"controller\": " << json_string(sc.controller.type) << ",\n";
-  if (sc.vehicle.model == "car") o << "  \"controller_rear\": " << json_string(sc.controller_rear.type) << ",\n";
+  o << "  \"plant\": " << json_string(name_of(sc.sim.plant)) << ",\n";
+  o << "  \"controller\": " << json_string(name_of(sc.controller.type)) << ",\n";
+  if (sc.car()) o << "  \"controller_rear\": " << json_string(name_of(sc.controller_rear.type)) << ",\n";
   o << "  \"status\": " << json_string(status_name(r.status)) << ",\n";
   if (!r.message.empty()) o << "  \"message\": " << json_string(r.message) << ",\n";
   o << "  \"steps\": " << r.steps << ",\n";
@@ -93,7 +94,7 @@ std::string summary_json(const Scenario& sc, const RunResult& r) {
 
 std::string summary_table(const Scenario& sc, const RunResult& r) {
   std::ostringstream o;
-  o << sc.name << " (" << sc.sim.plant << ", controller " << sc.controller.type << "): " << status_name(r.status) << "\n";
+  o << sc.name << " (" << name_of(sc.sim.plant) << ", controller " << name_of(sc.controller.type) << "): " << status_name(r.status) << "\n";
   auto row = [&](const char* label, const char* key, const char* unit) {
     auto it = r.metrics.find(key);
     o << "  " << std::left << std::setw(26) << label << std::right << std::setw(10)
@@ -189,7 +190,7 @@ std::string comparison_json(const std::vector<ComparedRun>& runs) {
   o << "{\n  \"scenario\": " << json_string(runs.front().sc->name) << ",\n  \"runs\": [";
   for (std::size_t i = 0; i < runs.size(); ++i)
     o << (i ? ", " : "") << "{\"label\": " << json_string(runs[i].label) << ", \"dir\": " << json_string(runs[i].subdir)
-      << ", \"controller\": " << json_string(runs[i].sc->controller.type)
+      << ", \"controller\": " << json_string(name_of(runs[i].sc->controller.type))
       << ", \"status\": " << json_string(status_name(runs[i].result->status)) << "}";
   o << "],\n  \"metrics\": {";
   bool first = true;
@@ -218,7 +219,7 @@ std::string comparison_markdown(const std::vector<ComparedRun>& runs, const std:
   for (std::size_t i = 0; i < runs.size(); ++i) o << (i ? " /" : "") << " " << runs[i].label;
   o << "\n\n";
   if (!sc.description.empty()) o << sc.description << "\n\n";
-  o << "Plant `" << sc.sim.plant << "` (" << sc.vehicle.model << "), dt = " << sc.sim.dt << " s, scenario `" << sc.file << "`.";
+  o << "Plant `" << name_of(sc.sim.plant) << "` (" << name_of(sc.vehicle.model) << "), dt = " << sc.sim.dt << " s, scenario `" << sc.file << "`.";
   o << " Differences are against `" << base.label << "`.\n\n| metric |";
   for (const auto& r : runs) o << " " << r.label << " |";
   for (std::size_t i = 0; i + 1 < runs.size(); ++i) o << " " << runs[i].label << " - " << base.label << " |";
@@ -269,7 +270,7 @@ std::vector<std::string> write_comparison_plots(const std::string& dir, const st
     std::string file, title, ylabel, plot;
   };
   std::vector<Fig> figs;
-  const bool car = sc.vehicle.model == "car";
+  const bool car = sc.car();
   const int n_wheels = car ? 4 : 1;
   const char* wheel_names[] = {"front-left", "front-right", "rear-left", "rear-right"};
   for (int w = 0; w < n_wheels; ++w) {

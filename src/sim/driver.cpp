@@ -11,15 +11,15 @@ double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 }  // namespace
 
-Driver::Driver(const Scenario& sc) : sc_(sc), n_wheels_(sc.vehicle.model == "car" ? 4 : 1) {
+Driver::Driver(const Scenario& sc) : sc_(sc), n_wheels_(sc.car() ? 4 : 1) {
   const CarSpec& car = sc.vehicle.car;
-  if (car.driveline == "fwd") front_share_ = 1.0;
-  else if (car.driveline == "awd") front_share_ = car.awd_front_share;
-  const std::string& m = sc.driver.steering_mode;
-  steering_ = m == "hold_heading" ? Steering::HoldHeading
-              : m == "line"       ? Steering::Line
-              : m == "circle"     ? Steering::Circle
-                                  : Steering::OpenLoop;
+  if (car.driveline == Driveline::Fwd) front_share_ = 1.0;
+  else if (car.driveline == Driveline::Awd) front_share_ = car.awd_front_share;
+  const SteeringMode m = sc.driver.steering_mode;
+  steering_ = m == SteeringMode::HoldHeading ? Steering::HoldHeading
+              : m == SteeringMode::Line      ? Steering::Line
+              : m == SteeringMode::Circle    ? Steering::Circle
+                                             : Steering::OpenLoop;
 }
 
 double Driver::path_error(const PlantState& s) const {

@@ -4,9 +4,7 @@
 #include <cassert>
 #include <cmath>
 
-#include "tractionlab/controllers/adaptive_smc.hpp"
-#include "tractionlab/controllers/bang_bang.hpp"
-#include "tractionlab/controllers/rule_based.hpp"
+#include "tractionlab/scenario/registry.hpp"
 
 namespace tl {
 namespace {
@@ -21,15 +19,12 @@ const char* const kCarWheelColumns[] = {"fy", "slip_angle", "steer"};
 }  // namespace
 
 const ControllerSpec& controller_spec(const Scenario& sc, int wheel) {
-  return (sc.vehicle.model == "car" && wheel >= 2) ? sc.controller_rear : sc.controller;
+  return (sc.car() && wheel >= 2) ? sc.controller_rear : sc.controller;
 }
 
 std::unique_ptr<ctrl::WheelController> make_controller(const Scenario& sc, int wheel) {
   const ControllerSpec& cs = controller_spec(sc, wheel);
-  if (cs.type == "adaptive_smc") return std::make_unique<ctrl::AdaptiveSmc>(cs.smc);
-  if (cs.type == "bang_bang") return std::make_unique<ctrl::BangBang>(cs.bang_bang);
-  if (cs.type == "rule_based") return std::make_unique<ctrl::RuleBasedAbs>(cs.rule_based);
-  return std::make_unique<ctrl::Passthrough>(sc.vehicle.max_brake_torque);
+  return controller_row(cs.type).make(sc, cs);
 }
 
 Simulation::Simulation(const Scenario& sc, std::ostream* csv)
@@ -157,13 +152,13 @@ void Simulation::step() {
       const ControllerSpec& cs = controller_spec(sc_, static_cast<int>(2 * axle));
       for (std::size_t k = 2 * axle; k < 2 * axle + 2; ++k) {
         if (cmd_[k].phase != ctrl::Phase::Traction) continue;
-        if (cs.tcs_actuator == "brake") {
+        if (cs.tcs_actuator == TcsActuator::Brake) {
           act_[k].brake_torque =
               std::min(sc_.vehicle.max_brake_torque, cmd_[k].brake_torque + (demand_.wheels[k].drive - cmd_[k].drive_torque));
           act_[k].drive_torque = demand_.wheels[k].drive;
         }
       }
-      if (cs.tcs_actuator == "engine") {
+      if (cs.tcs_actuator == TcsActuator::Engine) {
         const double d = std::min(act_[2 * axle].drive_torque, act_[2 * axle + 1].drive_torque);
         act_[2 * axle].drive_torque = act_[2 * axle + 1].drive_torque = d;
       }
@@ -236,7 +231,7 @@ RunResult Simulation::result() const {
   RunResult r;
   r.steps = step_;
   r.metrics = metrics_.values();
-  if (sc_.controller.type == "none" && sc_.controller_rear.type == "none") r.metrics["mu_est_final"] = std::nullopt;
+  if (sc_.controller.type == ControllerType::None && sc_.controller_rear.type == ControllerType::None) r.metrics["mu_est_final"] = std::nullopt;
   r.checks = check_expectations(sc_, r.metrics);
   r.status = status_;
   r.message = message_;

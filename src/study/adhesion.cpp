@@ -1,3 +1,4 @@
+#include "tractionlab/scenario/registry.hpp"
 #include "tractionlab/study/adhesion.hpp"
 
 #include <cmath>
@@ -16,7 +17,7 @@ struct Probe {
 
 Probe probe(const Scenario& base, double scale) {
   Scenario sc = base;
-  sc.controller.type = sc.controller_rear.type = "none";
+  sc.controller.type = sc.controller_rear.type = ControllerType::None;
   sc.expect.clear();
   sc.metrics.adhesion_utilisation = false;
   for (auto& p : sc.driver.brake_torque.points) p.second *= scale;
@@ -74,7 +75,7 @@ std::optional<double> max_z(const Scenario& sc, Prepare prepare, int& runs) {
 
 Adhesion peak_adhesion_without_abs(const Scenario& sc, std::optional<double> z_al) {
   Adhesion a;
-  if (sc.vehicle.model != "car") {
+  if (!sc.car()) {
     // One wheel: the axle is the vehicle.
     a.k_m = max_z(sc, [](Scenario& c, double s) { for (auto& p : c.driver.brake_torque.points) p.second *= s; }, a.runs);
     return a;

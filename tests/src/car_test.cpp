@@ -150,7 +150,7 @@ TEST(Car, AbsShortensTheDryStopAgainstLockedWheels) {
 TEST(Car, TcsLaunchesFasterOnIceThanSpinningWheels) {
   const Scenario sc = load_scenario(std::string(TL_SOURCE_DIR) + "/scenarios/car/tcs-launch-ice.yaml");
   Scenario off = sc;
-  off.controller.type = off.controller_rear.type = "none";
+  off.controller.type = off.controller_rear.type = ControllerType::None;
   off.expect.clear();
   const RunResult on = run(sc), spin = run(off);
   EXPECT_LT(metric(spin, "min_slip"), -0.5);  // without TCS the driven wheels spin up
@@ -161,7 +161,7 @@ TEST(Car, TcsLaunchesFasterOnIceThanSpinningWheels) {
 TEST(Car, TcsLaunchesFasterOnSplitMuThanSpinningWheels) {
   const Scenario sc = load_scenario(std::string(TL_SOURCE_DIR) + "/scenarios/car/tcs-launch-split-mu.yaml");
   Scenario off = sc;
-  off.controller.type = off.controller_rear.type = "none";
+  off.controller.type = off.controller_rear.type = ControllerType::None;
   off.expect.clear();
   const RunResult on = run(sc), spin = run(off);
   EXPECT_LT(metric(spin, "min_slip"), -0.5);  // the ice wheel spins up behind the open differential

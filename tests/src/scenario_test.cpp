@@ -47,14 +47,14 @@ TEST(Scenario, LoadsTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(sc.initial_speed, 24.0);
   EXPECT_DOUBLE_EQ(sc.driver.brake_torque(0.5), 1250.0);  // piecewise linear
   EXPECT_DOUBLE_EQ(sc.road.mu(3.0, 100.0), 0.8);
-  EXPECT_EQ(sc.sim.plant, "bullet");
+  EXPECT_EQ(sc.sim.plant, PlantKind::Bullet);
   EXPECT_DOUBLE_EQ(sc.sim.dt, 0.001);
-  EXPECT_EQ(sc.controller.type, "none");
+  EXPECT_EQ(sc.controller.type, ControllerType::None);
 }
 
 TEST(Scenario, TheShippedPaperScenarioLoads) {
   const Scenario sc = load_scenario(std::string(TL_SOURCE_DIR) + "/scenarios/paper/elhadri-braking.yaml");
-  EXPECT_EQ(sc.controller.type, "adaptive_smc");
+  EXPECT_EQ(sc.controller.type, ControllerType::AdaptiveSmc);
   EXPECT_DOUBLE_EQ(*sc.controller.smc.slip_ref_braking, 0.15);
   EXPECT_DOUBLE_EQ(*sc.controller.smc.active_from, 1.1);
   EXPECT_DOUBLE_EQ(sc.driver.brake_torque(1.25), 1250.0);
@@ -135,7 +135,7 @@ TEST(Scenario, SetOverridesAnyKey) {
                                           parse_override("controller.type=adaptive_smc")});
   EXPECT_DOUBLE_EQ(sc.vehicle.mass, 450.0);
   EXPECT_DOUBLE_EQ(sc.road.mu(1.5, 0.0), 0.3);
-  EXPECT_EQ(sc.controller.type, "adaptive_smc");
+  EXPECT_EQ(sc.controller.type, ControllerType::AdaptiveSmc);
   EXPECT_DOUBLE_EQ(sc.controller.smc.model.mass, 450.0);  // the controller's model follows the plant
 }
 

@@ -54,6 +54,8 @@ def main():
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     scen = []
     for d, _, fs in os.walk(os.path.join(root, "scenarios")):
+        if "/scenarios/presets" in d + "/":
+            continue
         scen += [os.path.join(d, f) for f in fs if f.endswith(".yaml")]
     scen.sort()
     os.makedirs(os.path.join(out, "series"), exist_ok=True)

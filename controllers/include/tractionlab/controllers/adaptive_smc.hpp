@@ -55,6 +55,32 @@ struct AdaptiveSmcParams {
   double min_speed = 1.0;         ///< no regulation below this v* = max(v, r w), m/s
 };
 
+/// The scenario keys of this law (controller.type: adaptive_smc), for the loader,
+/// the docs and validate(); V is a field visitor (src/scenario/fields.hpp). The
+/// references (slip_ref, slip_ref_traction), min_speed, the model and T_max are
+/// set by the scenario (scenario.hpp), shared with the other laws.
+template <class V>
+void describe(V& v, AdaptiveSmcParams& p) {
+  v.positive_or_auto("K", p.K, "m/s^2", "sliding gain; auto: eq. (20) every tick from the model-error bounds");
+  v.positive("lambda", p.lambda, "m^2/s^3", "adaptation gain: d mu_hat/dt = phi_hat x / lambda");
+  v.choice("smoothing", p.smoothing,
+           {{"low_pass", Smoothing::LowPass, "first-order low-pass of u at filter_cutoff"},
+            {"boundary_layer", Smoothing::BoundaryLayer, "sign(x) replaced by sat(x / boundary_layer)"}},
+           "how the discontinuous term is smoothed");
+  v.positive("filter_cutoff", p.filter_cutoff, "Hz", "cut-off of the low-pass on u");
+  v.positive("boundary_layer", p.boundary_layer, "m/s", "width of sat(x / width)");
+  v.window_or_auto("active", p.active_from, p.active_until, "s",
+                   "[t_on, t_off]: the law regulates only then; auto: while the driver's demand exceeds auto_threshold");
+  v.open("model_error", p.model_error, -1.0, 10.0, "1", "relative error of every model parameter and of T_b (paper: 0.25)");
+  v.positive("mu_min", p.mu_min, "1", "lower projection bound on mu_hat");
+  v.positive("mu_max", p.mu_max, "1", "upper projection bound on mu_hat");
+  v.positive("mu_init", p.mu_init, "1", "initial mu_hat; default sqrt(mu_min mu_max) (eq. 22)");
+  v.nonneg("auto_threshold", p.auto_threshold, "N m", "automatic activation: a demand above this engages the law");
+  v.rule({"mu_max"}, false, [&] { return p.mu_max > p.mu_min; }, "'{P}.mu_max' must be greater than mu_min");
+  v.rule({"mu_init"}, true, [&] { return !p.mu_init || (*p.mu_init >= p.mu_min && *p.mu_init <= p.mu_max); },
+         "'{P}.mu_init' must lie in [mu_min, mu_max]");
+}
+
 /// The evolving state, apart from the parameters.
 struct AdaptiveSmcState {
   double mu_hat = 0.0;     ///< theta_hat, 1

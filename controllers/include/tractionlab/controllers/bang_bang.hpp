@@ -33,6 +33,15 @@ struct BangBangParams {
   double min_speed = 1.0;            ///< and v* = max(v, r w) is at least this, m/s
 };
 
+/// The scenario keys of this law (controller.type: bang_bang), for the loader, the
+/// docs and validate(); V is a field visitor (src/scenario/fields.hpp). slip_ref,
+/// min_speed and the torque limit are shared with the other laws and set by the scenario.
+template <class V>
+void describe(V& v, BangBangParams& p) {
+  v.positive("hydraulic_lag", p.hydraulic_lag, "s", "tau: first-order lag of the valve command (the Simulink example: 0.01)");
+  v.positive("torque_rate", p.torque_rate, "N m/s", "R: brake-torque rate at full valve command");
+}
+
 /// The evolving state, apart from the parameters.
 struct BangBangState {
   double valve = 0.0;   ///< c, lagged valve command, 1, in [-1, 1] (+1 build, -1 release)

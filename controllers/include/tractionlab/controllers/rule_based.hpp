@@ -70,6 +70,20 @@ struct RuleBasedAbsParams {
   double min_speed = 1.0;               ///< and v* = max(v, r w) is at least this, m/s
 };
 
+/// The scenario keys of this law (controller.type: rule_based); see bang_bang.hpp.
+template <class V>
+void describe(V& v, RuleBasedAbsParams& p) {
+  v.positive("decel_threshold", p.decel_threshold, "m/s^2", "-a: wheel deceleration r dw/dt below -a holds (first cycle) or releases");
+  v.positive("accel_threshold", p.accel_threshold, "m/s^2", "+a: wheel acceleration that ends a release");
+  v.positive("accel_threshold_high", p.accel_threshold_high, "m/s^2", "+A (> +a): wheel acceleration that rebuilds at once");
+  v.positive("build_rate", p.build_rate, "N m/s", "brake-torque build rate, phases 1 and 5");
+  v.positive("slow_build_rate", p.slow_build_rate, "N m/s", "brake-torque build rate, phase 7");
+  v.positive("release_rate", p.release_rate, "N m/s", "brake-torque release rate, phase 3");
+  // A cross-field rule: blames the first of its keys the section gives (at that key).
+  v.rule({"accel_threshold_high", "accel_threshold"}, true, [&] { return p.accel_threshold_high > p.accel_threshold; },
+         "'{P}.accel_threshold_high' (+A) must exceed accel_threshold (+a)");
+}
+
 /// The phases of the cycle (numbers as above).
 enum class AbsCyclePhase { Build, HoldDecel, Release, HoldLow, BuildAccel, HoldHigh, SlowBuild };
 

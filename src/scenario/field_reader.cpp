@@ -1,0 +1,116 @@
+#include "field_reader.hpp"
+
+#include <cctype>
+
+namespace tl {
+
+std::string key_summary(const std::vector<std::string>& keys) {
+  // A run k0, k1, ..., kN of one prefix is written k0..kN.
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < keys.size();) {
+    const std::string& k = keys[i];
+    std::size_t d = k.size();
+    while (d > 0 && std::isdigit(static_cast<unsigned char>(k[d - 1]))) --d;
+    const std::string prefix = k.substr(0, d);
+    std::size_t j = i;
+    while (j < keys.size() && keys[j] == prefix + std::to_string(j - i)) ++j;
+    if (d < k.size() && j - i >= 3) {
+      out.push_back(keys[i] + ".." + keys[j - 1]);
+      i = j;
+    } else {
+      out.push_back(k);
+      ++i;
+    }
+  }
+  return join(out);
+}
+
+void FieldReader::closed(const char* key, double& x, double lo, double hi, const char*, const char*, const char* note) {
+  field(key, [&](const YAML::Node& n, const std::string& p) {
+    x = r_.number(n, p);
+    if (x < lo || x > hi) {
+      std::ostringstream os;
+      os << "'" << p << "' must lie in [" << lo << ", " << hi << "]" << note;
+      r_.fail(n, p, os.str());
+    }
+  });
+}
+
+void FieldReader::at_most(const char* key, double& x, double hi, const char*, const char*, const char* note) {
+  field(key, [&](const YAML::Node& n, const std::string& p) {
+    x = r_.number(n, p);
+    if (!(x <= hi)) {
+      std::ostringstream os;
+      os << "'" << p << "' must be <= " << hi << note;
+      r_.fail(n, p, os.str());
+    }
+  });
+}
+
+void FieldReader::positive_or_auto(const char* key, std::optional<double>& x, const char*, const char*) {
+  field(key, [&](const YAML::Node& n, const std::string& p) {
+    if (n.IsScalar() && n.Scalar() == "auto") x.reset();
+    else x = r_.positive(n, p);
+  });
+}
+
+void FieldReader::nonneg_or_auto(const char* key, std::optional<double>& x, const char*, const char*) {
+  field(key, [&](const YAML::Node& n, const std::string& p) {
+    if (n.IsScalar() && n.Scalar() == "auto") x.reset();
+    else x = r_.nonneg(n, p);
+  });
+}
+
+void FieldReader::window_or_auto(const char* key, std::optional<double>& from, std::optional<double>& until, const char*,
+                                 const char*) {
+  field(key, [&](const YAML::Node& a, const std::string& p) {
+    if (a.IsScalar() && a.Scalar() == "auto") {
+      from.reset();
+      until.reset();
+      return;
+    }
+    if (!a.IsSequence() || a.size() != 2) r_.fail(a, p, "'" + p + "' must be [t_on, t_off] in s, or auto");
+    const double t0 = r_.number(a[0], p), t1 = r_.number(a[1], p);
+    if (!(t1 > t0)) r_.fail(a, p, "'" + p + "' must have t_off > t_on");
+    from = t0;
+    until = t1;
+  });
+}
+
+void FieldReader::window(const char* key, std::optional<double>& from, std::optional<double>& until, const char*, const char*) {
+  field(key, [&](const YAML::Node& w, const std::string& p) {
+    if (!w.IsSequence() || w.size() != 2) r_.fail(w, p, "'" + p + "' must be [t_from, t_to] in s");
+    from = r_.nonneg(w[0], p);
+    until = r_.nonneg(w[1], p);
+    if (!(*until > *from)) r_.fail(w, p, "'" + p + "' must have t_to > t_from");
+  });
+}
+
+void FieldReader::schedule_unit(const char* key, Schedule& x, const char*, const char*) {
+  field(key, [&](const YAML::Node& n, const std::string& p) {
+    x = r_.schedule(n, p, Schedule::Kind::Linear, false, true);
+    for (const auto& pt : x.points)
+      if (pt.second > 1.0) r_.fail(n, p, "'" + p + "' values must lie in [0, 1]");
+  });
+}
+
+int FieldReader::whole_value(const YAML::Node& n, const std::string& p, double lo, double hi, const char* noun,
+                             bool positive_first) const {
+  std::ostringstream os;
+  if (positive_first) {
+    const double v = r_.positive(n, p);
+    if (v != std::floor(v) || v < lo || v > hi) {
+      os << "'" << p << "' must be a whole number of " << noun << " in [" << lo << ", " << hi << "]";
+      r_.fail(n, p, os.str());
+    }
+    return static_cast<int>(v);
+  }
+  const double v = r_.number(n, p);
+  if (!(v >= lo && v <= hi) || v != std::floor(v)) {
+    os << "'" << p << "' must be a whole number in [" << lo << ", " << hi << "], got " << n.Scalar();
+    r_.fail(n, p, os.str());
+  }
+  return static_cast<int>(v);
+}
+
+}  // namespace tl

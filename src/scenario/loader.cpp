@@ -1,0 +1,304 @@
+// The scenario loader: YAML text -> a checked Scenario. The keys, their checks
+// and their documentation are the describe() functions next to each struct
+// (scenario.hpp, the controllers' headers); this file reads the few keys whose
+// shape is their own (lists of areas, the initial speed, per-axle controllers,
+// expectations), applies presets and --set overrides, and runs the rules that
+// span sections (rules.cpp). Derived values: derive.cpp.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "field_reader.hpp"
+#include "presets.hpp"
+#include "reader.hpp"
+#include "rules.hpp"
+#include "tractionlab/scenario/registry.hpp"
+#include "tractionlab/scenario/schema.hpp"
+#include "tractionlab/sim/metrics.hpp"
+
+namespace tl {
+namespace {
+
+constexpr std::size_t kMaxScenarioBytes = 16u << 20;  // a scenario is text; anything larger is not one
+
+// --set key.path=value: the value (YAML) replaces or adds the key; the maps on
+// the way are created (and remembered, for messages about them).
+void apply_override(YAML::Node& root, const Override& o, std::set<std::string>& created) {
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError("--set " + o.path + "=" + o.value + ": value is not valid YAML (" + e.msg + ")");
+  }
+  std::vector<std::string> parts;
+  std::size_t from = 0;
+  for (;;) {
+    const std::size_t dot = o.path.find('.', from);
+    const std::string p = o.path.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+    if (p.empty()) throw ScenarioError("--set " + o.path + "=" + o.value + ": empty key in path (expected key.path=value)");
+    parts.push_back(p);
+    if (dot == std::string::npos) break;
+    from = dot + 1;
+  }
+  YAML::Node cur = root;
+  std::string path;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    path += (path.empty() ? "" : ".") + parts[i];
+    if (cur[parts[i]] && !cur[parts[i]].IsMap())
+      throw ScenarioError("--set " + o.path + "=" + o.value + ": '" + parts[i] + "' is not a mapping");
+    if (!cur[parts[i]]) {
+      cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      created.insert(path);
+    }
+    YAML::Node next = cur[parts[i]];
+    cur.reset(next);
+  }
+  if (!cur[parts.back()]) created.insert(o.path);
+  cur[parts.back()] = value;
+}
+
+std::vector<std::string> keys_of() {
+  std::vector<std::string> keys;  // the top-level keys, in the order of describe(Scenario)
+  for (const auto& row : schema_rows())
+    if (row.path.find('.') == std::string::npos) keys.push_back(row.path);
+  return keys;
+}
+
+void read_areas(const Reader& r, const YAML::Node& rd, Road& road) {
+  const YAML::Node al = rd["areas"];
+  if (!al.IsSequence()) r.fail(al, "road.areas", "'road.areas' must be a list of areas");
+  for (std::size_t i = 0; i < al.size(); ++i) {
+    const std::string P = "road.areas[" + std::to_string(i) + "]";
+    const YAML::Node a = al[i];
+    r.map(a, P, {"x", "y", "mu", "split", "checkerboard"});
+    FrictionArea fa;
+    auto range = [&](const char* k, double& lo, double& hi) {
+      if (!a[k]) return;
+      const YAML::Node n = a[k];
+      if (!n.IsSequence() || n.size() != 2) r.fail(n, P + "." + k, "'" + P + "." + k + "' must be [from, to] in m");
+      lo = r.number(n[0], P + "." + k);
+      hi = r.number(n[1], P + "." + k);
+      if (!(hi > lo)) r.fail(n, P + "." + k, "'" + P + "." + k + "' must have to > from");
+    };
+    range("x", fa.x0, fa.x1);
+    range("y", fa.y0, fa.y1);
+    const int kinds = (a["mu"] ? 1 : 0) + (a["split"] ? 1 : 0) + (a["checkerboard"] ? 1 : 0);
+    if (kinds != 1) r.fail(a, P, "'" + P + "' needs exactly one of mu (a rectangle), split or checkerboard");
+    if (a["mu"]) {
+      fa.kind = FrictionArea::Kind::Rectangle;
+      fa.mu = r.positive(a["mu"], P + ".mu");
+    } else if (a["split"]) {
+      const YAML::Node sp = a["split"];
+      r.map(sp, P + ".split", {"left", "right", "y"});
+      fa.kind = FrictionArea::Kind::Split;
+      fa.mu = r.positive(r.required(sp, P + ".split", "left"), P + ".split.left");
+      fa.mu_b = r.positive(r.required(sp, P + ".split", "right"), P + ".split.right");
+      if (sp["y"]) fa.y_split = r.number(sp["y"], P + ".split.y");
+    } else {
+      const YAML::Node cb = a["checkerboard"];
+      if (!a["x"] || !a["y"]) r.fail(a, P, "'" + P + "': a checkerboard needs its x and y ranges ([from, to] in m)");
+      r.map(cb, P + ".checkerboard", {"size", "mu"});
+      fa.kind = FrictionArea::Kind::Checkerboard;
+      fa.size = r.positive(r.required(cb, P + ".checkerboard", "size"), P + ".checkerboard.size");
+      // The cell index must stay a small whole number: at most 1e9 cells along a side.
+      if (std::max(fa.x1 - fa.x0, fa.y1 - fa.y0) / fa.size > 1e9)
+        r.fail(cb["size"], P + ".checkerboard.size",
+               "'" + P + ".checkerboard.size' is too small for its area (expected at most 1e9 squares along a side)");
+      const YAML::Node m = r.required(cb, P + ".checkerboard", "mu");
+      if (!m.IsSequence() || m.size() != 2) r.fail(m, P + ".checkerboard.mu", "'" + P + ".checkerboard.mu' must be [mu_a, mu_b]");
+      fa.mu = r.positive(m[0], P + ".checkerboard.mu");
+      fa.mu_b = r.positive(m[1], P + ".checkerboard.mu");
+    }
+    road.areas.push_back(fa);
+  }
+}
+
+void read_controller(const Reader& r, const YAML::Node& c, Scenario& sc) {
+  const unsigned model = sc.car() ? kCar : kQuarterCar;
+  std::vector<std::string> type_names;
+  for (const auto& row : controller_names()) type_names.push_back(row.name);
+  auto parse = [&](const YAML::Node& n, const std::string& P, ControllerSpec& cs, bool top) {
+    if (!n.IsMap()) r.map(n, P, {});
+    if (top || n["type"])
+      cs.type = find_named(controller_names(), r.choice(top ? r.required(n, P, "type") : n["type"], P + ".type", type_names))->value;
+    FieldReader fr(r, model);
+    std::vector<std::string> extra;
+    if (top) extra = {"rate", "front", "rear"};
+    fr.read_section(n, P, [&] { describe(fr, cs); }, extra);
+    if (top && n["rate"]) cs.rate = r.positive(n["rate"], P + ".rate");
+  };
+  parse(c, "controller", sc.controller, true);
+  sc.controller_rear = sc.controller;
+  if ((c["front"] || c["rear"]) && !sc.car())
+    r.fail(c["front"] ? c["front"] : c["rear"], "controller.front", "per-axle controllers (controller.front, controller.rear) need vehicle.model: car");
+  for (ControllerSpec* cs : {&sc.controller, &sc.controller_rear}) cs->rate = sc.controller.rate;
+  if (c["front"]) parse(c["front"], "controller.front", sc.controller, false);
+  if (c["rear"]) parse(c["rear"], "controller.rear", sc.controller_rear, false);
+}
+
+void read_expect(const Reader& r, const YAML::Node& e, const std::string& file, Scenario& sc) {
+  r.map(e, "expect", metric_names());
+  for (auto it = e.begin(); it != e.end(); ++it) {
+    const std::string name = it->first.Scalar();
+    const std::string path = "expect." + name;
+    const YAML::Node b = it->second;
+    r.map(b, path, {"min", "max"});
+    Expectation x;
+    x.metric = name;
+    if (b["min"]) x.min = r.number(b["min"], path + ".min");
+    if (b["max"]) x.max = r.number(b["max"], path + ".max");
+    if (!x.min && !x.max) r.fail(b, path, "'" + path + "' needs min or max");
+    if (x.min && x.max && *x.min > *x.max) r.fail(b, path, "'" + path + "': min > max");
+    const YAML::Mark mk = it->first.Mark();
+    x.where = file + ":" + std::to_string(mk.line + 1) + ":" + std::to_string(mk.column + 1);
+    sc.expect.push_back(x);
+  }
+}
+
+YAML::Node parse_one_document(const std::string& text, const std::string& file) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                        ": not valid YAML: " + e.msg + " (expected a YAML mapping of scenario keys)");
+  }
+  if (docs.size() > 1) {
+    const YAML::Mark m = docs[1].Mark();
+    throw ScenarioError(file + ":" + std::to_string(m.is_null() ? 1 : m.line + 1) + ":" +
+                        std::to_string(m.is_null() ? 1 : m.column + 1) +
+                        ": a second YAML document (expected one scenario per file: nothing after a '---' line)");
+  }
+  return docs.empty() ? YAML::Node() : docs.front();
+}
+
+}  // namespace
+
+Override parse_override(const std::string& arg) {
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
+    throw ScenarioError("--set " + arg + ": expected key.path=value (for example --set road.mu=0.3)");
+  return {arg.substr(0, eq), arg.substr(eq + 1)};
+}
+
+Scenario load_scenario(const std::string& file, const std::vector<Override>& overrides) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ScenarioError(file + ":1:1: cannot open the file (expected a readable scenario file)");
+  std::string text;
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxScenarioBytes)
+      throw ScenarioError(file + ":1:1: the file is larger than 16 MiB (expected a scenario: YAML text)");
+  }
+  if (in.bad()) throw ScenarioError(file + ":1:1: cannot read the file (expected a readable scenario file)");
+  return load_scenario_text(text, file, overrides);
+}
+
+Scenario load_scenario_text(const std::string& text, const std::string& file, const std::vector<Override>& overrides) {
+  YAML::Node root = parse_one_document(text, file);
+  if (!root || root.IsNull()) throw ScenarioError(file + ":1:1: empty scenario (expected a YAML mapping with name, vehicle, tire, road, initial, driver, sim)");
+  if (!root.IsMap()) {
+    Reader r(file, {});
+    r.fail(root, "", "the scenario must be a mapping of keys (expected name, vehicle, tire, road, ...)");
+  }
+  std::set<std::string> created;
+  for (const auto& o : overrides) apply_override(root, o, created);
+
+  const Reader r(file, overrides, created);
+  Scenario sc;
+  sc.file = file;
+  r.map(root, "", keys_of());
+  sc.name = r.string(r.required(root, "", "name"), "name");
+  check_name(r, root["name"], sc.name);
+  if (root["description"]) sc.description = r.string(root["description"], "description");
+
+  // vehicle: the model decides the keys; a car starts from its preset.
+  const YAML::Node v = r.required(root, "", "vehicle");
+  if (v.IsMap() && v["model"]) {
+    std::vector<std::string> names;
+    for (const auto& row : kVehicleModels) names.push_back(row.name);
+    sc.vehicle.model = find_named(std::span<const Named<VehicleModel>>(kVehicleModels), r.choice(v["model"], "vehicle.model", names))->value;
+  }
+  const unsigned model = sc.car() ? kCar : kQuarterCar;
+  YAML::Node vehicle = v, tire = root["tire"];  // the same nodes: presets fill them in
+  if (sc.car() && v.IsMap()) {
+    const YAML::Node pn = r.required(v, "vehicle", "preset");
+    const Preset p = find_preset(r, pn, "vehicle.preset", "vehicle");
+    sc.vehicle.preset = pn.IsScalar() ? pn.Scalar() : "";
+    merge_into(vehicle, p.root["vehicle"]);
+    if (!tire && p.root["tire"]) tire = p.root["tire"];
+  }
+  if (tire && tire.IsMap() && tire["preset"]) {
+    const Preset p = find_preset(r, tire["preset"], "tire.preset", "tire");
+    merge_into(tire, p.root["tire"]);
+  }
+  FieldReader fr(r, model);
+  fr.read_section(vehicle, "vehicle", [&] { describe(fr, sc.vehicle); });
+  if (!sc.car() && !static_cast<const YAML::Node&>(vehicle)["wheel_mass"]) sc.vehicle.wheel_mass = std::min(20.0, 0.1 * sc.vehicle.mass);
+  check_vehicle(r, vehicle, sc);
+
+  // tire: the model (longitudinal, then the car's lateral) decides the keys.
+  if (!tire) r.required(root, "", "tire");
+  if (tire.IsMap()) {
+    std::vector<std::string> names;
+    for (const auto& row : kTireModels) names.push_back(row.name);
+    if (tire["model"]) sc.tire.lon.model = find_named(std::span<const Named<tire::Model>>(kTireModels), r.choice(tire["model"], "tire.model", names))->value;
+    const YAML::Node lat = tire["lateral"];
+    if (sc.car() && lat && lat.IsMap() && lat["model"])
+      sc.tire.lat.model = find_named(std::span<const Named<tire::Model>>(kTireModels), r.choice(lat["model"], "tire.lateral.model", names))->value;
+  }
+  fr.read_section(tire, "tire", [&] { describe(fr, sc.tire); });
+
+  // road
+  const YAML::Node rd = r.required(root, "", "road");
+  fr.read_section(rd, "road", [&] { describe(fr, sc.road); });
+  if (rd["areas"]) read_areas(r, rd, sc.road);
+  if (rd["mu_zones"]) {
+    if (rd["mu_zones"].IsScalar()) r.fail(rd["mu_zones"], "road.mu_zones", "'road.mu_zones' must be a list of [x_start m, mu] pairs");
+    sc.road.has_zones = true;
+    sc.road.mu_zones = r.schedule(rd["mu_zones"], "road.mu_zones", Schedule::Kind::Constant, true, false);
+  }
+  check_road(r, rd, sc);
+
+  // initial
+  {
+    const YAML::Node in = r.required(root, "", "initial");
+    r.map(in, "initial", {"speed", "speed_kmh"});
+    if (in["speed"] && in["speed_kmh"]) r.fail(in["speed_kmh"], "initial.speed_kmh", "give either 'initial.speed' (m/s) or 'initial.speed_kmh', not both");
+    if (in["speed"]) sc.initial_speed = r.nonneg(in["speed"], "initial.speed");
+    else if (in["speed_kmh"]) sc.initial_speed = r.nonneg(in["speed_kmh"], "initial.speed_kmh") / 3.6;
+    else r.fail(in, "initial.speed", "missing required key 'speed' in 'initial' (m/s; or speed_kmh)");
+  }
+
+  // driver (the car's steering: a schedule, or a closed-loop driver)
+  const YAML::Node d = r.required(root, "", "driver");
+  fr.read_section(d, "driver", [&] { describe(fr, sc.driver); });
+  if (sc.car() && d["steering"]) {
+    const YAML::Node st = d["steering"];
+    if (st.IsMap()) fr.read_section(st, "driver.steering", [&] { describe_steering(fr, sc.driver); });
+    else sc.driver.steering = r.schedule(st, "driver.steering", Schedule::Kind::Linear, false, false);
+  }
+  check_driver(r, d, sc);
+
+  if (root["controller"]) read_controller(r, root["controller"], sc);
+  else sc.controller_rear = sc.controller;
+
+  const YAML::Node s = r.required(root, "", "sim");
+  fr.read_section(s, "sim", [&] { describe(fr, sc.sim); });
+  if (root["metrics"]) fr.read_section(root["metrics"], "metrics", [&] { describe(fr, sc.metrics); });
+  if (root["render"]) {
+    fr.read_section(root["render"], "render", [&] { describe(fr, sc.render); });
+    sc.render.enabled = true;
+  }
+  check_timing(r, root, sc);
+  if (root["expect"]) read_expect(r, root["expect"], file, sc);
+
+  derive(sc);
+  return sc;
+}
+
+}  // namespace tl

@@ -1,0 +1,133 @@
+#include "rules.hpp"
+
+#include <cmath>
+
+namespace tl {
+namespace {
+
+// The first of `paths` (dotted, from the root) that exists in the tree, else the root.
+YAML::Node node_at(const YAML::Node& root, const std::string& path) {
+  YAML::Node cur = root;
+  std::size_t from = 0;
+  while (from <= path.size()) {
+    const std::size_t dot = path.find('.', from);
+    const std::string k = path.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+    if (!cur.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node next = static_cast<const YAML::Node&>(cur)[k];
+    if (!next) return YAML::Node(YAML::NodeType::Undefined);
+    cur.reset(next);
+    if (dot == std::string::npos) break;
+    from = dot + 1;
+  }
+  return cur;
+}
+
+bool valid_utf8(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (n == 0 || i + n > s.size()) return false;
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return false;
+    i += n;
+  }
+  return true;
+}
+
+}  // namespace
+
+void check_name(const Reader& r, const YAML::Node& n, const std::string& name) {
+  const char* why = nullptr;
+  if (name.empty()) why = "is empty";
+  else if (name == "." || name == ".." || name.find("..") != std::string::npos) why = "contains '..'";
+  else if (name.find('/') != std::string::npos || name.find('\\') != std::string::npos) why = "contains a path separator";
+  else if (!valid_utf8(name)) why = "is not valid UTF-8";
+  else if (name.size() > 200) why = "is longer than 200 bytes";
+  else
+    for (char c : name)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) why = "contains a control character";
+  if (why)
+    r.fail(n, "name", std::string("'name' ") + why +
+                          " (expected an identifier: it names the output folder results/<name>; letters, digits, - _ . and spaces)");
+}
+
+void check_vehicle(const Reader& r, const YAML::Node& v, const Scenario& sc) {
+  const auto& s = sc.vehicle;
+  if (!((sc.car() ? 4.0 : 1.0) * s.wheel_mass < s.mass))
+    r.fail(v["wheel_mass"] ? v["wheel_mass"] : v, "vehicle.wheel_mass", "'vehicle.wheel_mass' is too large: the mass carried includes the wheels");
+}
+
+void check_road(const Reader& r, const YAML::Node& rd, const Scenario& sc) {
+  if (!rd["mu"] && !rd["mu_zones"]) r.fail(rd, "road", "missing required key 'mu' in 'road' (expected mu: a number or a time schedule, or mu_zones)");
+  if (sc.road.grade != 0.0 && !sc.car()) r.fail(rd["grade"], "road.grade", "'road.grade' needs vehicle.model: car");
+}
+
+void check_driver(const Reader& r, const YAML::Node& d, const Scenario& sc) {
+  if (!sc.car() && !d["brake_torque"] && !d["drive_torque"])
+    r.fail(d, "driver", "'driver' needs brake_torque or drive_torque (N m schedules)");
+}
+
+void check_timing(const Reader& r, const YAML::Node& root, const Scenario& sc) {
+  const SimSpec& sim = sc.sim;
+  const YAML::Node s = root["sim"];
+  if (sim.plant == PlantKind::Reference && sc.car())
+    r.fail(s["plant"], "sim.plant", "'sim.plant: reference' is the quarter car's reference plant (eqs. 1-2); the car runs on bullet");
+  if (sim.plant == PlantKind::BulletHinge && sc.car())
+    r.fail(s["plant"], "sim.plant", "'sim.plant: bullet_hinge' is a quarter-car formulation; the car runs on bullet");
+  if (sim.dt > 0.01) r.fail(s["dt"], "sim.dt", "'sim.dt' must be at most 0.01 s (the tire and brake dynamics need a step of milliseconds)");
+  const double ticks = sim.duration / sim.dt;
+  if (ticks > 1e9) r.fail(s["duration"], r.overridden("sim.dt") ? "sim.dt" : "sim.duration", "'sim.duration' / 'sim.dt' exceeds 1e9 steps");
+  // A period is a whole number of steps, at least one, and at most the run.
+  auto whole = [&](double q) { return std::abs(q - std::round(q)) <= 1e-6 && std::round(q) >= 1.0; };
+  auto within = [&](double q) { return std::isfinite(q) && q <= std::max(1.0, std::ceil(ticks)); };
+  const double ratio = 1.0 / (sc.controller.rate * sim.dt);
+  const YAML::Node rn = node_at(root, "controller.rate");
+  if (!whole(ratio))
+    r.fail(rn ? rn : s, "controller.rate",
+           "'controller.rate' must make the control period a whole number of physics steps (1 / (rate * dt) = " + std::to_string(ratio) + ")");
+  if (!within(ratio))
+    r.fail(rn ? rn : s, "controller.rate", "'controller.rate' is too low: its control period is longer than the run (expected at least 1 / sim.duration)");
+  if (sim.output_rate) {
+    const double q = 1.0 / (*sim.output_rate * sim.dt);
+    if (!whole(q)) r.fail(s["output_rate"], "sim.output_rate", "'sim.output_rate' must make the output period a whole number of physics steps");
+    if (!within(q)) r.fail(s["output_rate"], "sim.output_rate", "'sim.output_rate' is too low: its period is longer than the run (expected at least 1 / sim.duration)");
+  }
+  // Frames: at most one a physics step.
+  if (sc.render.enabled && sc.render.fps * sim.dt > 1.0 + 1e-9)
+    r.fail(node_at(root, "render.fps"), "render.fps", "'render.fps' must be at most 1 / sim.dt (one frame a physics step)");
+}
+
+void derive(Scenario& sc) {
+  // The tire's lateral curve shares the road-friction treatment of the longitudinal one.
+  sc.tire.lat.mu0 = sc.tire.lon.mu0;
+  sc.tire.lat.similarity = sc.tire.lon.similarity;
+  sc.tire.damping_auto = !sc.tire.low_speed_damping;
+  if (sc.tire.low_speed_damping) sc.tire.transient.damping = *sc.tire.low_speed_damping;
+  // The controller's model is the plant's (the model error is applied inside it).
+  auto& mdl = sc.controller.smc.model;
+  mdl.mass = sc.vehicle.mass;
+  mdl.wheel_inertia = sc.vehicle.wheel_inertia;
+  mdl.wheel_radius = sc.vehicle.wheel_radius;
+  mdl.air_drag = sc.vehicle.air_drag;
+  mdl.c1 = sc.vehicle.c1;
+  mdl.c2 = sc.vehicle.c2;
+  mdl.viscous_friction = sc.vehicle.wheel_viscous_friction;
+  mdl.tire = sc.tire.lon;
+  mdl.tire.similarity = tire::Similarity::Linear;  // the law assumes eq. (10)
+  sc.controller.smc.max_brake_torque = sc.vehicle.max_brake_torque;
+  for (ControllerSpec* cs : {&sc.controller, &sc.controller_rear})
+    cs->bang_bang.max_brake_torque = cs->rule_based.max_brake_torque = sc.vehicle.max_brake_torque;
+  auto& mdl_r = sc.controller_rear.smc.model;
+  mdl_r = mdl;
+  sc.controller_rear.smc.max_brake_torque = sc.vehicle.max_brake_torque;
+  if (sc.car()) {
+    // Each wheel's controller models the corner it sits on: its static share of
+    // the mass (front M b / 2L, rear M a / 2L) and a quarter of the drag.
+    const auto& c = sc.vehicle.car;
+    mdl.mass = sc.vehicle.mass * (c.wheelbase - c.cg_to_front) / (2.0 * c.wheelbase);
+    mdl_r.mass = sc.vehicle.mass * c.cg_to_front / (2.0 * c.wheelbase);
+    mdl.air_drag = mdl_r.air_drag = sc.vehicle.air_drag / 4.0;
+  }
+}
+
+}  // namespace tl
