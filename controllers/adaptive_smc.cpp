@@ -75,7 +75,7 @@ SmcTerms AdaptiveSmc::terms(const WheelMeasurement& m, Phase phase, double s_d) 
     phi_uncertain = r2_over_i * fx0;
     t.b_hat = r_over_i;
   } else {
-    // eq. (17), the consistent (1 + s_d) form (paper-model.md).
+    // eq. (17), the consistent (1 + s_d) form (docs/controller.md, section 5).
     const double k = 1.0 + s_d;
     pi_terms[n][0] = k * (h.viscous_friction / h.wheel_inertia) * vw; pi_terms[n++][1] = b * b;
     pi_terms[n][0] = -h.c1 * g;                                      pi_terms[n++][1] = b;

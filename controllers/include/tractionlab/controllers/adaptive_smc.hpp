@@ -1,6 +1,6 @@
 // The adaptive sliding-mode controller of El Hadri, Cadiou and M'Sirdi,
 // "Adaptive sliding mode control of vehicle traction" (sections 3-5), restated
-// in shared/docs/paper-model.md. One instance per wheel.
+// and derived in docs/controller.md. One instance per wheel.
 //
 // Controlled variable: the slip-velocity error x = e_vs = v_s - s_d v*  (eq. 12),
 // v_s = v - r w, v* = max(v, r w). Plant form (eq. 18): dx/dt = pi + mu phi - b u.
