@@ -6,7 +6,7 @@ if(NOT TARGET Eigen3::Eigen)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 endif()
 # OSMesa only: linking libGL as well silently routes the GL calls to libGL and
-# every image comes out blank (see shared/docs/platform-notes.md).
+# every image comes out blank (see docs/rendering.md, "Packages").
 # Not REQUIRED: a missing package stops with a message that names the Debian
 # package and the option that builds everything else without the renderer.
 foreach(dep IN ITEMS "TL_OSMESA;osmesa;libosmesa6-dev" "TL_FREETYPE;freetype2;libfreetype-dev" "TL_PNG;libpng;libpng-dev")
