@@ -2,18 +2,8 @@
 name: car-straight-wet-abs
 description: "Straight-line braking from 100 km/h on wet asphalt (mu 0.5), ABS on every wheel."
 vehicle: {model: car, preset: sedan}
-tire:
-  # A good dry-road tire (docs/vehicles.md): longitudinal peak 1.0 at s = 0.16, locked
-  # F(1) = 0.80 of the peak; lateral peak 1.0 at 8.9 degrees, 0.92 of it at 57 degrees.
-  model: magic_formula
-  B: 10
-  C: 1.9
-  D: 1.0
-  E: 0.9
-  mu0: 1.0
-  similarity: pacejka
-  lateral: {B: 12, C: 1.3, D: 1.0, E: -1.0}
-  combined: friction_ellipse
+# tire: the preset's (scenarios/presets/tire/sedan.yaml: longitudinal peak 1.0 at s = 0.16,
+# locked F(1) = 0.80 of the peak; lateral peak 1.0 at 8.9 degrees).
 road: {mu: 0.5}
 initial: {speed_kmh: 100}
 driver:
