@@ -42,7 +42,7 @@ get_target_property(_bullet_inc PkgConfig::BULLET INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(tl_core SYSTEM PRIVATE ${_bullet_inc})
 add_library(tractionlab::core ALIAS tl_core)
 
-add_executable(tractionlab cli/main.cpp cli/sweep_cli.cpp)
+add_executable(tractionlab cli/main.cpp cli/sweep_cli.cpp cli/schema_cmd.cpp)
 target_link_libraries(tractionlab PRIVATE tl_core tl_warnings)
 if(TL_ENABLE_RENDER)
   # The frames recorder and the renderer are a module loaded only when frames are

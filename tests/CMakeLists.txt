@@ -29,6 +29,11 @@ add_test(NAME cli/bad_input COMMAND ${CMAKE_COMMAND}
          -DTL=$<TARGET_FILE:tractionlab> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-bad-input
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.cmake)
 
+# The key tables of docs/scenarios.md are the schema the loader reads with.
+add_test(NAME docs/schema COMMAND ${CMAKE_COMMAND}
+         -DTL=$<TARGET_FILE:tractionlab> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_docs.cmake)
+
 if(TL_ENABLE_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()

@@ -22,6 +22,7 @@ namespace fs = std::filesystem;
 namespace tl::cli {
 int sweep_main(int argc, char** argv);  // cli/sweep_cli.cpp
 int merge_main(int argc, char** argv);
+int schema_main(int argc, char** argv);  // cli/schema_cmd.cpp
 }  // namespace tl::cli
 
 namespace {
@@ -38,6 +39,7 @@ const char* kUsage =
     "                    --vary key=uniform(a,b)|normal(m,s)|choice(v1,...)]... [--set ...] [--compare]\n"
     "                    [-j N] [--shard I/N] [--csv] [--metric NAME]... [--no-plots] [--quiet] [--dry-run]\n"
     "  tractionlab merge DIR... [--out DIR] [--metric NAME]... [--no-plots]\n"
+    "  tractionlab schema [--markdown | --json]\n"
     "run:     DIR/timeseries.csv, DIR/summary.json (default DIR: results/<scenario name>)\n"
     "compare: DIR/on/, DIR/off/ (controller.type: none), DIR/comparison.json, DIR/comparison.md, DIR/plots/*.png;\n"
     "         with --controllers (adaptive_smc, bang_bang, rule_based, none): DIR/<controller>/ each\n"
@@ -46,6 +48,7 @@ const char* kUsage =
     "check:   validate the scenario only\n"
     "sweep:   DIR/manifest.json, DIR/runs/<id>/, DIR/sweep.csv, DIR/plots/ (README, Sweeps)\n"
     "merge:   shards' DIR... into one sweep.csv and plots\n"
+    "schema:  every scenario key (unit, default, range, meaning) as Markdown tables or a JSON Schema\n"
     "exit status: 0 all expectations hold, 1 an expectation fails, 2 bad input, 3 non-finite state\n";
 
 struct Args {
@@ -229,6 +232,7 @@ int main(int argc, char** argv) {
   }
   if (argc >= 2 && std::strcmp(argv[1], "sweep") == 0) return tl::cli::sweep_main(argc, argv);
   if (argc >= 2 && std::strcmp(argv[1], "merge") == 0) return tl::cli::merge_main(argc, argv);
+  if (argc >= 2 && std::strcmp(argv[1], "schema") == 0) return tl::cli::schema_main(argc, argv);
   Args a;
   try {
     a = parse(argc, argv);

@@ -46,9 +46,13 @@ Preset find_preset(const Reader& r, const YAML::Node& n, const std::string& path
     p.root = parse_preset(ss.str(), f.string());
   } else {
     const std::string key = std::string(kind) + "/" + name;
+    bool found = false;
     for (unsigned i = 0; i < kBuiltinPresetCount; ++i)
-      if (key == kBuiltinPresets[i].first) p.root = parse_preset(kBuiltinPresets[i].second, "preset " + key);
-    if (!p.root) r.fail(n, path, "unknown " + path + " '" + name + "' (expected one of: " + join(preset_names(kind)) + ", or a .yaml file)");
+      if (key == kBuiltinPresets[i].first) {
+        p.root = parse_preset(kBuiltinPresets[i].second, "preset " + key);
+        found = true;
+      }
+    if (!found) r.fail(n, path, "unknown " + path + " '" + name + "' (expected one of: " + join(preset_names(kind)) + ", or a .yaml file)");
   }
   if (!p.root.IsMap() || !p.root[kind] || !p.root[kind].IsMap())
     r.fail(n, path, "the preset '" + name + "' has no '" + kind + "' mapping (expected " + kind + ": {...})");

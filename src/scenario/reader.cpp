@@ -46,7 +46,11 @@ void Reader::fail(const YAML::Node& n, const std::string& path, const std::strin
     const bool created = o.path.rfind(path + ".", 0) == 0 && created_.count(path) != 0;
     if (below || created) throw ScenarioError("--set " + o.path + "=" + o.value + ": " + what);
   }
-  YAML::Mark m = n.IsDefined() ? n.Mark() : YAML::Mark::null_mark();
+  YAML::Mark m = YAML::Mark::null_mark();
+  try {
+    if (n.IsDefined()) m = n.Mark();
+  } catch (const YAML::Exception&) {  // a node below a missing one (validate() has no tree)
+  }
   if (m.is_null()) m = YAML::Mark{};
   throw ScenarioError(file_ + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": " + what);
 }

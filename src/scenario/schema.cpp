@@ -197,20 +197,32 @@ std::vector<FieldRow> schema_rows() {
 }
 
 std::string schema_markdown() {
+  const std::vector<FieldRow> rows = schema_rows();
   std::ostringstream o;
-  std::string section = "-";
-  for (const auto& r : schema_rows()) {
-    const auto dot = r.path.find('.');
-    const std::string sec = dot == std::string::npos ? "" : r.path.substr(0, dot);
-    if (sec != section) {
-      section = sec;
-      o << (o.tellp() > 0 ? "\n" : "") << "<!-- schema: " << (sec.empty() ? "top level" : sec) << " -->\n\n";
-      o << "| key | unit | default | range | for | meaning |\n|---|---|---|---|---|---|\n";
+  auto header = [&](const std::string& title) {
+    o << (o.tellp() > 0 ? "\n" : "") << "### " << title << "\n\n"
+      << "| key | unit | default | range | for | meaning |\n|---|---|---|---|---|---|\n";
+  };
+  auto line = [&](const FieldRow& r) {
+    std::string def = r.required == "yes" ? "required" : !r.required.empty() ? "required (" + r.required + ")" : r.def.empty() ? "" : "`" + r.def + "`";
+    o << "| `" << r.path << "` | " << md_cell(r.unit) << " | " << md_cell(def) << " | " << md_cell(r.range) << " | "
+      << md_cell(r.applies) << " | " << md_cell(r.meaning) << " |\n";
+  };
+  header("top level");
+  std::vector<std::string> sections;
+  for (const auto& r : rows)
+    if (r.path.find('.') == std::string::npos) {
+      line(r);
+      sections.push_back(r.path);
     }
-    std::string def = r.required == "yes" ? "required" : !r.required.empty() ? "required (" + r.required + ")" : r.def;
-    if (!r.required.empty() && !r.def.empty() && r.required != "yes") def += "; " + r.def;
-    o << "| `" << r.path << "` | " << md_cell(r.unit) << " | " << md_cell(def.empty() ? "" : (r.required.empty() ? "`" + def + "`" : def))
-      << " | " << md_cell(r.range) << " | " << md_cell(r.applies) << " | " << md_cell(r.meaning) << " |\n";
+  for (const auto& sec : sections) {
+    bool any = false;
+    for (const auto& r : rows) {
+      if (r.path.rfind(sec + ".", 0) != 0) continue;
+      if (!any) header("`" + sec + "`");
+      any = true;
+      line(r);
+    }
   }
   return o.str();
 }

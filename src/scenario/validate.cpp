@@ -113,9 +113,11 @@ void validate(const Scenario& in) {
   Validator v(r, sc.car() ? kCar : kQuarterCar);
   describe(v, sc);
   for (ControllerSpec* cs : {&sc.controller, &sc.controller_rear}) v.section("controller", "", [&] { describe(v, *cs); });
-  const YAML::Node none;
-  check_name(r, none, sc.name);
-  check_vehicle(r, none, sc);
+  // The rules read nodes for their locations: an empty tree of the sections they look at.
+  YAML::Node none(YAML::NodeType::Map);
+  for (const char* k : {"vehicle", "sim", "controller", "render"}) none[k] = YAML::Node(YAML::NodeType::Map);
+  check_name(r, none["name"], sc.name);
+  check_vehicle(r, none["vehicle"], sc);
   check_timing(r, none, sc);
 }
 

@@ -1,5 +1,6 @@
 // Scenario loading: every bad input names FILE:LINE:COL and what was expected.
 #include "tractionlab/scenario/scenario.hpp"
+#include "tractionlab/scenario/schema.hpp"
 
 #include <gtest/gtest.h>
 
@@ -149,6 +150,105 @@ TEST(Scenario, BadSetIsNamedAsSuch) {
 TEST(Scenario, ControlRateMustDivideTheStep) {
   EXPECT_NE(error_of(kGood + "controller: {type: none, rate: 300}\n").find("whole number of physics steps"), std::string::npos);
   EXPECT_EQ(error_of(kGood + "controller: {type: none, rate: 250}\n"), "");
+}
+
+}  // namespace
+}  // namespace tl
+
+namespace tl {
+namespace {
+
+std::string paper_error(const std::vector<std::string>& sets) {
+  std::vector<Override> ov;
+  for (const auto& s : sets) ov.push_back(parse_override(s));
+  try {
+    load_scenario(std::string(TL_SOURCE_DIR) + "/scenarios/paper/elhadri-braking.yaml", ov);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Schema, AHexFloatIsRefusedNotACrash) {
+  EXPECT_EQ(paper_error({"controller.slip_ref=0x1p-3"}),
+            "--set controller.slip_ref=0x1p-3: 'controller.slip_ref' must be a finite number, got '0x1p-3'");
+  EXPECT_NE(paper_error({"road.mu=0x0.2p0"}).find("must be a finite number, got '0x0.2p0'"), std::string::npos);
+}
+
+TEST(Schema, AnotherControllersKeyNamesTheTypeItBelongsTo) {
+  EXPECT_EQ(paper_error({"controller.type=bang_bang"}).rfind("", 0), 0u);
+  const std::string e = paper_error({"controller.type=bang_bang", "controller.slip_ref=0.2"});
+  // The paper scenario gives K: it belongs to adaptive_smc.
+  EXPECT_NE(e.find("'controller.K' belongs to type adaptive_smc (expected hydraulic_lag, torque_rate for bang_bang)"),
+            std::string::npos) << e;
+  // type none accepts every law's keys, so that a controller is switched off by one override.
+  EXPECT_EQ(paper_error({"controller.type=none"}), "");
+}
+
+TEST(Schema, ANameIsAnIdentifier) {
+  EXPECT_NE(paper_error({"name=../../../ESCAPED"}).find("'name' contains '..'"), std::string::npos);
+  EXPECT_NE(paper_error({"name=/abs"}).find("'name' contains a path separator"), std::string::npos);
+  EXPECT_NE(paper_error({"name=''"}).find("'name' is empty"), std::string::npos);
+}
+
+TEST(Schema, OneDocumentPerFile) {
+  const std::string e = error_of(kGood + "---\nname: [\n");
+  EXPECT_NE(e.find("s.yaml:"), std::string::npos) << e;
+  EXPECT_NE(error_of(kGood + "---\nname: other\n").find("a second YAML document"), std::string::npos);
+}
+
+TEST(Schema, RatesThatCannotBeHonouredAreRefused) {
+  EXPECT_NE(paper_error({"controller.rate=1e-300"}).find("'controller.rate' is too low"), std::string::npos);
+  EXPECT_NE(paper_error({"sim.output_rate=1e-300"}).find("'sim.output_rate' is too low"), std::string::npos);
+  EXPECT_NE(paper_error({"render={fps: 1e9}"}).find("'render.fps' must be at most 1 / sim.dt"), std::string::npos);
+  // The step count names the override that made it too large.
+  EXPECT_EQ(paper_error({"sim.dt=1e-300"}).rfind("--set sim.dt=1e-300: ", 0), 0u);
+}
+
+TEST(Schema, AnOverridesErrorNamesTheOverride) {
+  EXPECT_EQ(paper_error({"expect.nosuch.min=1"}).rfind("--set expect.nosuch.min=1: unknown key 'nosuch'", 0), 0u);
+  EXPECT_EQ(paper_error({"a.=1"}).rfind("--set a.=1: empty key in path", 0), 0u);
+}
+
+TEST(Schema, ThePlantsOldNameIsAccepted) {
+  const std::string f = std::string(TL_SOURCE_DIR) + "/scenarios/paper/elhadri-braking.yaml";
+  EXPECT_EQ(load_scenario(f, {parse_override("sim.plant=ode")}).sim.plant, PlantKind::Reference);
+  EXPECT_EQ(load_scenario(f, {parse_override("sim.plant=reference")}).sim.plant, PlantKind::Reference);
+}
+
+TEST(Schema, ASedanWithoutATireSectionIsACompleteCar) {
+  const std::string f = std::string(TL_SOURCE_DIR) + "/scenarios/car/straight-dry-abs.yaml";
+  const Scenario sc = load_scenario(f);
+  EXPECT_TRUE(sc.car());
+  EXPECT_DOUBLE_EQ(sc.vehicle.mass, 1500.0);
+  EXPECT_DOUBLE_EQ(sc.tire.lon.direct.E, 0.9);
+  EXPECT_DOUBLE_EQ(sc.tire.lat.direct.B, 12.0);
+  EXPECT_EQ(sc.tire.lon.similarity, tire::Similarity::Pacejka);
+  // A tire preset with one key overridden; a vehicle key over the preset.
+  const Scenario t = load_scenario(f, {parse_override("tire={preset: sedan, E: 0.8}"), parse_override("vehicle.mass=1600")});
+  EXPECT_DOUBLE_EQ(t.tire.lon.direct.E, 0.8);
+  EXPECT_DOUBLE_EQ(t.tire.lon.direct.B, 10.0);
+  EXPECT_DOUBLE_EQ(t.vehicle.mass, 1600.0);
+  EXPECT_DOUBLE_EQ(t.vehicle.car.wheelbase, 2.7);
+  try {
+    load_scenario(f, {parse_override("vehicle.preset=coupe")});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown vehicle.preset 'coupe' (expected one of: sedan, or a .yaml file)"), std::string::npos);
+  }
+}
+
+TEST(Schema, ValidateChecksAScenarioBuiltInCode) {
+  Scenario sc = load_scenario(std::string(TL_SOURCE_DIR) + "/scenarios/paper/elhadri-braking.yaml");
+  EXPECT_NO_THROW(validate(sc));
+  sc.vehicle.mass = -1.0;
+  EXPECT_THROW(validate(sc), ScenarioError);
+  sc.vehicle.mass = 400.0;
+  sc.controller.smc.mu_max = 0.01;
+  EXPECT_THROW(validate(sc), ScenarioError);
+  sc.controller.smc.mu_max = 1.2;
+  sc.sim.dt = 0.1;
+  EXPECT_THROW(validate(sc), ScenarioError);
 }
 
 }  // namespace
