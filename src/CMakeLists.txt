@@ -27,6 +27,7 @@ add_library(tl_core
   plant/reference_plant.cpp
   plant/bullet_quarter_car.cpp
   plant/bullet_car.cpp
+  plant/bullet_car_build.cpp
   sim/driver.cpp
   sim/metrics.cpp
   sim/simulation.cpp
