@@ -10,6 +10,10 @@ add_library(tl_core
   sim/driver.cpp
   sim/metrics.cpp
   sim/simulation.cpp
+  io/atomic_file.cpp
+  io/format.cpp
+  io/process.cpp
+  io/read_file.cpp
   run/csv_writer.cpp
   run/output.cpp
   study/adhesion.cpp
