@@ -15,8 +15,13 @@ add_library(tl_core
   io/process.cpp
   io/read_file.cpp
   run/csv_writer.cpp
-  run/output.cpp
+  run/summary.cpp
+  run/dir_run.cpp
+  report/gnuplot.cpp
+  report/comparison.cpp
+  report/comparison_plots.cpp
   study/adhesion.cpp
+  study/execute_run.cpp
   study/sweep.cpp
 )
 target_include_directories(tl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -12,7 +12,13 @@
 
 #include "frames.hpp"
 
-#include "tractionlab/run/output.hpp"
+#include "tractionlab/io/atomic_file.hpp"
+#include "tractionlab/io/format.hpp"
+#include "tractionlab/report/comparison.hpp"
+#include "tractionlab/report/gnuplot.hpp"
+#include "tractionlab/run/dir_run.hpp"
+#include "tractionlab/run/summary.hpp"
+#include "tractionlab/study/execute_run.hpp"
 #include "tractionlab/scenario/scenario.hpp"
 #include "tractionlab/sim/simulation.hpp"
 
@@ -109,7 +115,8 @@ tl::cli::FrameRequest frame_request(const Args& a, const tl::Scenario& sc, const
   return fr;
 }
 
-// Runs stepped in lockstep (for side-by-side frames), each into its folder.
+// Runs stepped in lockstep (for side-by-side frames), each into its folder; each
+// result completed by its studies (study/execute_run.hpp), then written.
 std::vector<tl::RunResult> run_lockstep(const std::vector<tl::Scenario>& scs, const std::vector<fs::path>& dirs,
                                         const std::vector<std::string>& labels, bool csv,
                                         const tl::cli::FrameRequest& fr) {
@@ -147,15 +154,18 @@ std::vector<tl::RunResult> run_lockstep(const std::vector<tl::Scenario>& scs, co
   }
 #endif
   std::vector<tl::RunResult> out;
-  for (auto& r : runs) out.push_back(r->finish());
+  for (auto& r : runs) {
+    out.push_back(tl::complete_result(r->sim()));
+    r->finish(out.back());
+  }
   return out;
 }
 
 void report_failures(const tl::Scenario& sc, const tl::RunResult& r) {
   for (const auto& c : r.checks)
     if (!c.pass)
-      std::cerr << c.bound.where << ": expectation failed: " << c.bound.metric << " = " << tl::json_number(c.value)
-                << ", bound [" << tl::json_number(c.bound.min) << ", " << tl::json_number(c.bound.max) << "]\n";
+      std::cerr << c.bound.where << ": expectation failed: " << c.bound.metric << " = " << tl::io::json_number(c.value)
+                << ", bound [" << tl::io::json_number(c.bound.min) << ", " << tl::io::json_number(c.bound.max) << "]\n";
   if (r.status == tl::RunStatus::NonFinite) std::cerr << sc.file << ": " << r.message << "\n";
 }
 
@@ -197,18 +207,18 @@ int cmd_compare(const Args& a, const tl::Scenario& base) {
   std::vector<fs::path> dirs;
   for (const auto& s : subdirs) dirs.push_back(dir / s);
   const std::vector<tl::RunResult> results = run_lockstep(scs, dirs, labels, true, frame_request(a, base, dir));
-  std::vector<tl::ComparedRun> runs;
+  std::vector<tl::report::ComparedRun> runs;
   for (std::size_t i = 0; i < scs.size(); ++i) runs.push_back({labels[i], subdirs[i], &scs[i], &results[i]});
   std::vector<std::string> plots;
   if (a.plots) {
-    if (tl::gnuplot_available()) {
-      plots = tl::write_comparison_plots(dir.string(), runs);
+    if (tl::report::gnuplot_available()) {
+      plots = tl::report::write_comparison_plots(dir.string(), runs);
     } else {
       std::cerr << "warning: gnuplot not found, no figures written (apt-get install gnuplot-nox)\n";
     }
   }
-  tl::write_file_atomic((dir / "comparison.json").string(), tl::comparison_json(runs));
-  tl::write_file_atomic((dir / "comparison.md").string(), tl::comparison_markdown(runs, plots));
+  tl::io::write_file_atomic((dir / "comparison.json").string(), tl::report::comparison_json(runs));
+  tl::io::write_file_atomic((dir / "comparison.md").string(), tl::report::comparison_markdown(runs, plots));
   if (!a.quiet) {
     for (std::size_t i = 0; i < scs.size(); ++i) std::cout << tl::summary_table(scs[i], results[i]);
     std::cout << "  report: " << (dir / "comparison.md").string() << "\n";

@@ -18,8 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "tractionlab/run/output.hpp"
+#include "tractionlab/io/atomic_file.hpp"
+#include "tractionlab/report/gnuplot.hpp"
 #include "tractionlab/scenario/scenario.hpp"
+#include "tractionlab/sim/metrics.hpp"
 #include "tractionlab/study/sweep.hpp"
 
 namespace fs = std::filesystem;
@@ -59,10 +61,10 @@ std::string fmt_duration(double s) {
 
 bool write_outputs(const sw::Manifest& m, const std::vector<sw::MergedRow>& rows, const fs::path& out, bool plots,
                    const std::vector<std::string>& metrics, bool quiet) {
-  sw::write_file_atomic_unique((out / "sweep.csv").string(), sw::sweep_csv(m, rows));
+  io::write_file_atomic((out / "sweep.csv").string(), sw::sweep_csv(m, rows), io::Writers::Shared);
   if (!quiet) std::cout << "  table: " << (out / "sweep.csv").string() << " (" << rows.size() << " runs)\n";
   if (!plots) return true;
-  if (!gnuplot_available()) {
+  if (!report::gnuplot_available()) {
     std::cerr << "warning: gnuplot not found, no figures written (apt-get install gnuplot-nox)\n";
     return true;
   }
@@ -163,7 +165,7 @@ int sweep_main(int argc, char** argv) {
         return kExitBadInput;
       }
     } else {
-      sw::write_file_atomic_unique((od / "manifest.json").string(), manifest);
+      io::write_file_atomic((od / "manifest.json").string(), manifest, io::Writers::Shared);
     }
   } catch (const std::exception& e) {
     std::cerr << "tractionlab sweep: " << e.what() << "\n";
@@ -253,7 +255,7 @@ int merge_main(int argc, char** argv) {
     const fs::path od(out);
     fs::create_directories(od);
     std::error_code ec;
-    if (!fs::is_regular_file(od / "manifest.json", ec)) sw::write_file_atomic_unique((od / "manifest.json").string(), m.text);
+    if (!fs::is_regular_file(od / "manifest.json", ec)) io::write_file_atomic((od / "manifest.json").string(), m.text, io::Writers::Shared);
     else if (sw::read_manifest(out).text != m.text)
       throw sw::SweepError(out + " holds a different sweep (manifest.json differs)");
     const auto rows = sw::collect(m, dirs);

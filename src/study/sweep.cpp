@@ -22,12 +22,20 @@
 #include <set>
 #include <sstream>
 
+#include "tractionlab/io/atomic_file.hpp"
+#include "tractionlab/io/format.hpp"
+#include "tractionlab/io/read_file.hpp"
+#include "tractionlab/report/gnuplot.hpp"
 #include "tractionlab/sim/metrics.hpp"
-#include "tractionlab/run/output.hpp"
+#include "tractionlab/study/execute_run.hpp"
 
 namespace fs = std::filesystem;
 
 namespace tl::sweep {
+
+using io::json_string;
+using report::gp_quote;
+
 namespace {
 
 std::string trim(const std::string& s) {
@@ -131,13 +139,6 @@ std::string one_line(std::string s) {
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
   return trim(s);
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 const char* signal_name(int sig) {
@@ -441,18 +442,6 @@ std::string manifest_json(const SweepSpec& spec, const std::string& scenario_tex
   return o.str();
 }
 
-void write_file_atomic_unique(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".part." + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-    f << content;
-    f.flush();
-    if (!f) throw std::runtime_error("error writing " + tmp);
-  }
-  fs::rename(tmp, path);
-}
-
 bool run_complete(const std::string& out, const std::string& id) {
   std::error_code ec;
   return fs::is_regular_file(fs::path(out) / "runs" / id / "summary.json", ec);
@@ -460,33 +449,35 @@ bool run_complete(const std::string& out, const std::string& id) {
 
 namespace {
 
+// OUT/runs/<id>/error.txt: why a run has no summary. False if it cannot be written.
+bool record_error(const fs::path& dir, const std::string& why) {
+  try {
+    io::write_file_atomic((dir / "error.txt").string(), why + "\n");
+    return true;
+  } catch (const io::IoError&) {
+    return false;
+  }
+}
+
+// The status byte a worker answers for a run that threw (its error in error.txt).
+constexpr int kRunThrew = 4;
+
 // One run inside a worker process: the scenario with the run's overrides, its
-// folder written by run_to_dir (summary.json last, so a complete run is one with
-// a summary). Returns the run's status code (4: an exception, recorded in error.txt).
+// folder written by execute_run (summary.json last, so a complete run is one with
+// a summary). Returns the run's status code (kRunThrew: an exception, recorded in
+// error.txt; if even that cannot be written, the sweep records the status).
 int run_one(const SweepSpec& spec, const std::string& text, const RunSpec& run, const fs::path& dir, bool csv) {
   try {
     std::vector<Override> ov = spec.sets;
     for (auto& o : run.overrides()) ov.push_back(o);
     const Scenario sc = load_scenario_text(text, spec.file, ov);
-    return static_cast<int>(run_to_dir(sc, dir.string(), csv).status);
+    return static_cast<int>(execute_run(sc, dir.string(), csv).status);
   } catch (const std::exception& e) {
-    std::ofstream((dir / "error.txt").string(), std::ios::trunc) << one_line(e.what()) << "\n";
+    record_error(dir, one_line(e.what()));
   } catch (...) {
-    std::ofstream((dir / "error.txt").string(), std::ios::trunc) << "unknown exception\n";
+    record_error(dir, "unknown exception");
   }
-  return 4;
-}
-
-bool write_all(int fd, const void* p, std::size_t n) {
-  const char* c = static_cast<const char*>(p);
-  while (n > 0) {
-    const ssize_t w = ::write(fd, c, n);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) return false;
-    c += w;
-    n -= static_cast<std::size_t>(w);
-  }
-  return true;
+  return kRunThrew;
 }
 
 bool read_all(int fd, void* p, std::size_t n) {
@@ -520,7 +511,7 @@ struct Worker {
     const RunSpec& r = runs[static_cast<std::size_t>(pos)];
     const unsigned char code = static_cast<unsigned char>(run_one(spec, text, r, runs_dir / r.id, csv));
     std::cout.flush();
-    if (!write_all(out, &code, 1)) ::_exit(0);
+    if (!io::write_all(out, &code, 1)) ::_exit(0);
   }
 }
 
@@ -592,7 +583,7 @@ ExecReport execute(const SweepSpec& spec, const std::string& scenario_text, cons
     if (w.pid < 0) start(w);
     w.current = p;
     const std::uint64_t pos = p;
-    if (!write_all(w.to, &pos, sizeof pos)) close_fd(w.to);  // it died: reaped below, the run recorded as failed
+    if (!io::write_all(w.to, &pos, sizeof pos)) close_fd(w.to);  // it died: reaped below, the run recorded as failed
   };
   auto finish = [&](std::size_t p, const std::string& why_if_missing) {
     ++done;
@@ -602,7 +593,9 @@ ExecReport execute(const SweepSpec& spec, const std::string& scenario_text, cons
     if (!run_complete(out, r.id)) {
       ++rep.failed;
       std::error_code ec;
-      if (!fs::exists(dir / "error.txt", ec)) std::ofstream((dir / "error.txt").string(), std::ios::trunc) << why_if_missing << "\n";
+      if (!fs::exists(dir / "error.txt", ec) && !record_error(dir, why_if_missing))
+        std::cerr << "tractionlab sweep: run " << r.id << ": " << why_if_missing << " (and cannot write "
+                  << (dir / "error.txt").string() << ")\n";
     }
     if (opt.progress) opt.progress(done, todo.size(), rep.failed, r.id);
   };
@@ -656,7 +649,7 @@ Manifest read_manifest(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_regular_file(p, ec)) throw SweepError(p.string() + ": no manifest (expected a folder written by tractionlab sweep)");
   Manifest m;
-  m.text = read_text(p);
+  m.text = io::read_file(p.string());
   try {
     const YAML::Node root = YAML::Load(m.text);
     for (const auto& c : root["columns"]) m.columns.push_back(c.as<std::string>());
@@ -687,9 +680,8 @@ std::vector<MergedRow> collect(const Manifest& m, const std::vector<std::string>
       const fs::path rd = fs::path(d) / "runs" / r.id;
       std::error_code ec;
       if (fs::is_regular_file(rd / "summary.json", ec)) {
-        const std::string text = read_text(rd / "summary.json");
         try {
-          const YAML::Node s = YAML::Load(text);
+          const YAML::Node s = YAML::Load(io::read_file((rd / "summary.json").string()));
           row.status = s["status"].as<std::string>();
           if (s["message"]) row.error = one_line(s["message"].as<std::string>());
           for (const auto& c : s["expectations"]) {
@@ -705,12 +697,19 @@ std::vector<MergedRow> collect(const Manifest& m, const std::vector<std::string>
         } catch (const YAML::Exception& e) {
           row.status = "error";
           row.error = (rd / "summary.json").string() + ": unreadable (" + e.msg + ")";
+        } catch (const io::IoError& e) {
+          row.status = "error";
+          row.error = e.what();
         }
         break;
       }
       if (fs::is_regular_file(rd / "error.txt", ec)) {
         row.status = "error";
-        row.error = one_line(read_text(rd / "error.txt"));
+        try {
+          row.error = one_line(io::read_file((rd / "error.txt").string()));
+        } catch (const io::IoError& e) {
+          row.error = e.what();
+        }
         break;
       }
     }
@@ -744,12 +743,6 @@ std::string value_of(const MergedRow& r, const std::string& col) {
   for (const auto& [k, v] : r.run.values)
     if (k == col) return v;
   return "";
-}
-
-std::string gp_quote(const std::string& s) {
-  std::string o = "'";
-  for (char c : s) o += (c == '\'') ? std::string("''") : std::string(1, c);
-  return o + "'";
 }
 
 // Sorted distinct values of a column, numerically when all are numbers.
@@ -818,7 +811,7 @@ std::vector<std::string> write_sweep_plots(const Manifest& m, const std::vector<
         dat << "\n";
       }
       const std::string base = "heatmap_" + metric;
-      write_file_atomic_unique((pd / (base + ".dat")).string(), dat.str());
+      io::write_file_atomic((pd / (base + ".dat")).string(), dat.str(), io::Writers::Shared);
       std::string xt, yt;
       for (std::size_t i = 0; i < lx.size(); ++i) xt += (i ? ", " : "") + gp_quote(lx[i]) + " " + std::to_string(i);
       for (std::size_t j = 0; j < ly.size(); ++j) yt += (j ? ", " : "") + gp_quote(ly[j]) + " " + std::to_string(j);
@@ -851,7 +844,7 @@ std::vector<std::string> write_sweep_plots(const Manifest& m, const std::vector<
         dat << "\n";
       }
       const std::string base = "line_" + metric;
-      write_file_atomic_unique((pd / (base + ".dat")).string(), dat.str());
+      io::write_file_atomic((pd / (base + ".dat")).string(), dat.str(), io::Writers::Shared);
       std::string xt;
       for (std::size_t i = 0; i < lx.size(); ++i) xt += (i ? ", " : "") + gp_quote(lx[i]) + " " + std::to_string(i);
       const std::string df = gp_quote((pd / (base + ".dat")).string());
@@ -885,7 +878,7 @@ std::vector<std::string> write_sweep_plots(const Manifest& m, const std::vector<
         dat << "\n";
       }
       const std::string base = "hist_" + metric;
-      write_file_atomic_unique((pd / (base + ".dat")).string(), dat.str());
+      io::write_file_atomic((pd / (base + ".dat")).string(), dat.str(), io::Writers::Shared);
       const std::string df = gp_quote((pd / (base + ".dat")).string());
       gp << "set output " << gp_quote((pd / (base + ".png")).string()) << "\nreset\nset grid\nset style fill transparent solid 0.5\n";
       gp << "set xlabel " << gp_quote(metric) << "\nset ylabel 'runs'\nset boxwidth " << shortest(w) << "\n";
@@ -903,13 +896,7 @@ std::vector<std::string> write_sweep_plots(const Manifest& m, const std::vector<
   }
   gp << "unset output\n";
   if (files.empty()) return files;
-  const std::string script = (pd / "sweep.gp").string();
-  write_file_atomic_unique(script, gp.str());
-  const std::string log = (pd / "gnuplot.log").string();
-  const std::string cmd = "gnuplot " + gp_quote(script) + " 2>" + gp_quote(log);
-  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("gnuplot failed; see " + log);
-  std::error_code ec;
-  if (fs::file_size(log, ec) == 0) fs::remove(log, ec);
+  report::run_gnuplot(pd.string(), "sweep.gp", gp.str(), io::Writers::Shared);
   return files;
 }
 

@@ -170,11 +170,8 @@ std::string sweep_csv(const Manifest& m, const std::vector<MergedRow>& rows);
 /// gnuplot figures into plots_dir: for each metric a heatmap over the first two grid keys (on,
 /// off and on - off side by side with compare), a line over a single grid key, and histograms
 /// for Monte Carlo samples. Means over the other axes. Returns the written files (names in
-/// plots_dir); throws std::runtime_error if gnuplot fails.
+/// plots_dir); throws io::IoError if gnuplot fails.
 std::vector<std::string> write_sweep_plots(const Manifest& m, const std::vector<MergedRow>& rows,
                                            const std::string& plots_dir, const std::vector<std::string>& metrics);
-
-/// Write PATH via a temporary name unique to this process, then rename (safe when shards write the same file).
-void write_file_atomic_unique(const std::string& path, const std::string& content);
 
 }  // namespace tl::sweep
