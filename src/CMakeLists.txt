@@ -22,7 +22,13 @@ add_library(tl_core
   report/comparison_plots.cpp
   study/adhesion.cpp
   study/execute_run.cpp
-  study/sweep.cpp
+  study/sweep_axes.cpp
+  study/sweep_expand.cpp
+  study/sweep_shard.cpp
+  study/sweep_manifest.cpp
+  study/sweep_exec.cpp
+  study/sweep_merge.cpp
+  study/sweep_plots.cpp
 )
 target_include_directories(tl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tl_core PUBLIC tl_tire tl_controllers PRIVATE PkgConfig::BULLET yaml-cpp tl_warnings)
