@@ -37,7 +37,8 @@ get_target_property(_bullet_inc PkgConfig::BULLET INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(tl_core SYSTEM PRIVATE ${_bullet_inc})
 add_library(tractionlab::core ALIAS tl_core)
 
-add_executable(tractionlab cli/main.cpp cli/sweep_cli.cpp)
+add_executable(tractionlab cli/main.cpp cli/exit_codes.cpp cli/options.cpp cli/run_commands.cpp cli/sweep_command.cpp
+               cli/merge_command.cpp)
 target_link_libraries(tractionlab PRIVATE tl_core tl_warnings)
 if(TL_ENABLE_RENDER)
   # The frames recorder and the renderer are a module loaded only when frames are

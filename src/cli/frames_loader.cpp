@@ -5,8 +5,46 @@
 #include <string>
 
 #include "frames.hpp"
+#include "options.hpp"
+#include "tractionlab/io/error.hpp"
 
 namespace tl::cli {
+namespace {
+
+// The renderer's errors in the terms of the exit-code table: a bad render option
+// (std::invalid_argument) is bad input, any other failure to produce the frames or
+// the video (a folder, libpng, OSMesa, ffmpeg) an I/O failure; a module that cannot
+// be loaded is refused like a build without the renderer (bad input, exit 2).
+// Messages unchanged.
+template <class F>
+auto translated(F&& f) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  } catch (const io::IoError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw io::IoError(e.what());
+  }
+}
+
+class TranslatingRecorder final : public FrameRecorderApi {
+ public:
+  explicit TranslatingRecorder(std::unique_ptr<FrameRecorderApi> inner) : inner_(std::move(inner)) {}
+  void observe(const std::vector<const Simulation*>& sims) override {
+    translated([&] { inner_->observe(sims); });
+  }
+  void finish(const std::vector<const Simulation*>& sims) override {
+    translated([&] { inner_->finish(sims); });
+  }
+  int frames() const override { return inner_->frames(); }
+
+ private:
+  std::unique_ptr<FrameRecorderApi> inner_;
+};
+
+}  // namespace
 
 std::unique_ptr<FrameRecorderApi> make_frame_recorder(const FrameRequest& req, const Scenario& sc,
                                                       const std::vector<std::string>& labels) {
@@ -17,13 +55,14 @@ std::unique_ptr<FrameRecorderApi> make_frame_recorder(const FrameRequest& req, c
   void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!h) {
     const char* why = ::dlerror();
-    throw std::runtime_error("cannot load the renderer module " + path + ": " + (why ? why : "unknown error") +
+    throw InputError("cannot load the renderer module " + path + ": " + (why ? why : "unknown error") +
                              " (rebuild with -DTL_ENABLE_RENDER=ON)");
   }
   auto make = reinterpret_cast<MakeRecorderFn>(::dlsym(h, kMakeRecorderSymbol));
-  if (!make) throw std::runtime_error("the renderer module " + path + " has no " + kMakeRecorderSymbol);
+  if (!make) throw InputError("the renderer module " + path + " has no " + kMakeRecorderSymbol);
   // The module stays loaded for the life of the process (its sinks own threads).
-  return std::unique_ptr<FrameRecorderApi>(make(&req, &sc, &labels));
+  auto* rec = translated([&] { return make(&req, &sc, &labels); });
+  return std::make_unique<TranslatingRecorder>(std::unique_ptr<FrameRecorderApi>(rec));
 }
 
 }  // namespace tl::cli

@@ -1,0 +1,32 @@
+// The commands of tractionlab, each `int NAME_main(argc, argv)` returning its
+// exit status (exit_codes.hpp); main.cpp dispatches on argv[1].
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tl::sweep {
+struct Manifest;
+struct MergedRow;
+}  // namespace tl::sweep
+
+namespace tl::cli {
+
+/// The usage text (main.cpp).
+extern const char* const kUsage;
+
+/// run, compare and check (run_commands.cpp).
+int run_main(int argc, char** argv);
+/// sweep (sweep_command.cpp).
+int sweep_main(int argc, char** argv);
+/// merge (merge_command.cpp).
+int merge_main(int argc, char** argv);
+
+/// OUT/sweep.csv and, with plots, OUT/plots/ for the --metric names; used by
+/// sweep once all runs are in, and by merge (merge_command.cpp).
+void write_sweep_outputs(const sweep::Manifest& m, const std::vector<sweep::MergedRow>& rows,
+                         const std::filesystem::path& out, bool plots, const std::vector<std::string>& metrics,
+                         bool quiet);
+
+}  // namespace tl::cli
