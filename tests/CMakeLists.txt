@@ -29,6 +29,20 @@ add_test(NAME cli/bad_input COMMAND ${CMAKE_COMMAND}
          -DTL=$<TARGET_FILE:tractionlab> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-bad-input
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.cmake)
 
+# src/io and the gnuplot helper; the CLI's option parser and exit-code table (compiled
+# from src/cli, which is the executable's own code).
+add_executable(tl_io_tests io/io_test.cpp cli/cli_units_test.cpp
+               ${PROJECT_SOURCE_DIR}/src/cli/exit_codes.cpp ${PROJECT_SOURCE_DIR}/src/cli/options.cpp)
+target_include_directories(tl_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(tl_io_tests PRIVATE tl_core yaml-cpp GTest::gtest_main tl_warnings)
+gtest_discover_tests(tl_io_tests DISCOVERY_TIMEOUT 60)
+
+# Outputs and the shell: --out names that are shell and gnuplot syntax, a planted
+# symlink, unwritable --out, a full disk, stdout to /dev/full, every exit status.
+add_test(NAME cli/io_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/io_errors.sh
+         $<TARGET_FILE:tractionlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-io-errors)
+set_tests_properties(cli/io_errors PROPERTIES TIMEOUT 120)
+
 if(TL_ENABLE_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
