@@ -31,10 +31,25 @@ add_library(tl_core
   sim/driver.cpp
   sim/metrics.cpp
   sim/simulation.cpp
+  io/atomic_file.cpp
+  io/format.cpp
+  io/process.cpp
+  io/read_file.cpp
   run/csv_writer.cpp
-  run/output.cpp
+  run/summary.cpp
+  run/dir_run.cpp
+  report/gnuplot.cpp
+  report/comparison.cpp
+  report/comparison_plots.cpp
   study/adhesion.cpp
-  study/sweep.cpp
+  study/execute_run.cpp
+  study/sweep_axes.cpp
+  study/sweep_expand.cpp
+  study/sweep_shard.cpp
+  study/sweep_manifest.cpp
+  study/sweep_exec.cpp
+  study/sweep_merge.cpp
+  study/sweep_plots.cpp
 )
 target_include_directories(tl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tl_core PUBLIC tl_tire tl_controllers PRIVATE PkgConfig::BULLET yaml-cpp tl_warnings)
@@ -43,7 +58,8 @@ get_target_property(_bullet_inc PkgConfig::BULLET INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(tl_core SYSTEM PRIVATE ${_bullet_inc})
 add_library(tractionlab::core ALIAS tl_core)
 
-add_executable(tractionlab cli/main.cpp cli/sweep_cli.cpp cli/schema_cmd.cpp)
+add_executable(tractionlab cli/main.cpp cli/exit_codes.cpp cli/options.cpp cli/run_commands.cpp cli/sweep_command.cpp
+               cli/merge_command.cpp cli/schema_cmd.cpp)
 target_link_libraries(tractionlab PRIVATE tl_core tl_warnings)
 if(TL_ENABLE_RENDER)
   # The frames recorder and the renderer are a module loaded only when frames are
