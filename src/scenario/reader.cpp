@@ -80,6 +80,10 @@ double Reader::number(const YAML::Node& n, const std::string& path) const {
   const std::string& s = n.Scalar();
   const std::optional<double> v = parse_number(s);
   if (!v) fail(n, path, "'" + path + "' must be a finite number, got '" + s + "'");
+  // Physical quantities of a vehicle stay far inside this; beyond it products of
+  // parameters (a gain times a mass times a speed squared) can overflow.
+  if (std::abs(*v) > kMaxMagnitude)
+    fail(n, path, "'" + path + "' must lie in [-1e9, 1e9] (no physical value of a scenario is larger), got " + s);
   return *v;
 }
 

@@ -19,6 +19,9 @@ namespace tl {
 /// nothing else (no hex, no inf or nan, no spaces). The same parser for every key.
 std::optional<double> parse_number(std::string_view s);
 
+/// The largest magnitude any number of a scenario may have.
+inline constexpr double kMaxMagnitude = 1e9;
+
 std::string join(const std::vector<std::string>& v);
 
 class Reader {

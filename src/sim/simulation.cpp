@@ -142,7 +142,18 @@ void Simulation::step() {
       cmd_[i] = ctrl_[i]->update(m, dt * static_cast<double>(control_every_));
     }
   }
-  for (std::size_t i = 0; i < n; ++i) act_[i] = WheelActuation{cmd_[i].brake_torque, cmd_[i].drive_torque};
+  for (std::size_t i = 0; i < n; ++i) {
+    const ctrl::WheelCommand& c = cmd_[i];
+    if (!std::isfinite(c.brake_torque) || !std::isfinite(c.drive_torque) || !std::isfinite(c.control) || !std::isfinite(c.mu_est)) {
+      const char* what = !std::isfinite(c.brake_torque) ? "brake torque" : !std::isfinite(c.drive_torque) ? "drive torque"
+                         : !std::isfinite(c.control)    ? "control signal" : "mu estimate";
+      fail_non_finite("the controller's " + std::string(what) + " of wheel " + std::to_string(i) + " became non-finite at t = " +
+                      std::to_string(t) + " s");
+      return;
+    }
+    // A brake presses, it never drives: the command is held to [0, T_max] whatever the law says.
+    act_[i] = WheelActuation{std::clamp(c.brake_torque, 0.0, sc_.vehicle.max_brake_torque), c.drive_torque};
+  }
   if (car_) {
     // TCS on the car's driven wheels. Through the brake (default): the open
     // differential keeps splitting the engine torque equally, and the law's cut
@@ -172,10 +183,7 @@ void Simulation::step() {
   bool finite = std::isfinite(ns.x) && std::isfinite(ns.y) && std::isfinite(ns.v) && std::isfinite(ns.yaw);
   for (const WheelState& w : ns.wheels) finite = finite && std::isfinite(w.omega) && std::isfinite(w.fx) && std::isfinite(w.fz);
   if (!finite) {
-    status_ = RunStatus::NonFinite;
-    message_ = "the state became non-finite at t = " + std::to_string(ns.t) + " s (position, speed, wheel spin or tire force)";
-    done_ = true;
-    finish_output();
+    fail_non_finite("the state became non-finite at t = " + std::to_string(ns.t) + " s (position, speed, wheel spin or tire force)");
     return;
   }
   sample_.t = ns.t;
@@ -208,6 +216,13 @@ void Simulation::step() {
     done_ = true;
     finish_output();
   }
+}
+
+void Simulation::fail_non_finite(const std::string& what) {
+  status_ = RunStatus::NonFinite;
+  message_ = what;
+  done_ = true;
+  finish_output();
 }
 
 void Simulation::run() {

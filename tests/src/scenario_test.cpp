@@ -253,3 +253,32 @@ TEST(Schema, ValidateChecksAScenarioBuiltInCode) {
 
 }  // namespace
 }  // namespace tl
+
+namespace tl {
+namespace {
+
+TEST(Hostile, ValuesBeyondAnyPhysicalScaleAreRefused) {
+  for (const char* s : {"controller.K=1e308", "vehicle.mass=1e308", "road.mu=1e10", "controller.lambda=-1e300"})
+    EXPECT_NE(paper_error({s}).find("must lie in [-1e9, 1e9]"), std::string::npos) << s;
+}
+
+TEST(Hostile, ACheckerboardCellIndexCannotOverflow) {
+  const std::string f = std::string(TL_SOURCE_DIR) + "/scenarios/car/straight-dry-abs.yaml";
+  try {
+    load_scenario(f, {parse_override("road.areas=[{x: [0, 100], y: [-5, 5], checkerboard: {size: 5e-324, mu: [0.2, 1]}}]")});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("is too small for its area"), std::string::npos) << e.what();
+  }
+  // Built in code, a tiny size still gives a parity, without undefined behaviour.
+  Road r;
+  FrictionArea a;
+  a.kind = FrictionArea::Kind::Checkerboard;
+  a.x0 = 0.0, a.x1 = 1e300, a.y0 = -1e300, a.y1 = 1e300, a.size = 1e-300, a.mu = 0.2, a.mu_b = 1.0;
+  r.areas.push_back(a);
+  const double mu = r.mu(0.0, 1e290, 1e290);
+  EXPECT_TRUE(mu == 0.2 || mu == 1.0);
+}
+
+}  // namespace
+}  // namespace tl

@@ -45,9 +45,11 @@ struct Road {
           return y > a.y_split ? a.mu : a.mu_b;
         case FrictionArea::Kind::Checkerboard:
           if (y >= a.y0 && y < a.y1) {
-            const long i = static_cast<long>(std::floor((x - a.x0) / a.size));
-            const long j = static_cast<long>(std::floor((y - a.y0) / a.size));
-            return ((i + j) % 2 == 0) ? a.mu : a.mu_b;
+            // The parity of the cell's index, in floating point: no integer conversion
+            // that a tiny size or a far point could overflow (the loader also bounds
+            // the cells along a side to 1e9).
+            const double cells = std::floor((x - a.x0) / a.size) + std::floor((y - a.y0) / a.size);
+            return std::fmod(cells, 2.0) == 0.0 ? a.mu : a.mu_b;
           }
           break;
       }

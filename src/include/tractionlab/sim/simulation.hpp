@@ -61,6 +61,7 @@ class Simulation {
 
  private:
   void write_header();
+  void fail_non_finite(const std::string& what);
   void write_row();
 
   Scenario sc_;
