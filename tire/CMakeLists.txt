@@ -4,6 +4,7 @@ add_library(tl_tire
   mf_core.cpp
   lateral.cpp
   combined.cpp
+  tir.cpp
 )
 target_include_directories(tl_tire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tl_tire PRIVATE tl_warnings)
