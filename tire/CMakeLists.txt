@@ -5,6 +5,7 @@ add_library(tl_tire
   lateral.cpp
   combined.cpp
   tir.cpp
+  mf61.cpp
 )
 target_include_directories(tl_tire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tl_tire PRIVATE tl_warnings)
