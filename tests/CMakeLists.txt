@@ -7,6 +7,7 @@ add_executable(tl_tests
   tire/lateral_test.cpp
   tire/combined_test.cpp
   tire/tir_test.cpp
+  tire/mf61_test.cpp
   controllers/adaptive_smc_test.cpp
   controllers/baselines_test.cpp
   src/scenario_test.cpp
