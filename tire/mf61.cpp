@@ -265,9 +265,9 @@ Core forces(const TirFile& tf, const Point& s, const MfOptions& o) {
   const double at_eq = std::atan(std::sqrt(sq(std::tan(at)) + kr)) * sgn(at);  // A55
   const double arm = R0 * (p.SSZ1 + p.SSZ2 * (c.fy / p.FNOMIN) + (p.SSZ3 + p.SSZ4 * dfz) * gz) * p.LS;  // A56
   double mzr = T.dr * std::cos(cr * std::atan(T.br * ar_eq));  // 4.E75
-  // F_y' (4.E74): F_y0 at zero camber times G_yk with the camber kept (MFeval).
-  const FyResult fy_sub = combined_fy(p, s, gy, y0.fy0, y0.muy, lim);
-  T.fy_prime = fy_sub.gyk * y0.fy0;
+  // F_y' (4.E74): F_y0 at zero camber times G_yk with the camber kept (MFeval), which
+  // is the G_yk above (it depends on neither F_y0 nor mu_y).
+  T.fy_prime = fy.gyk * y0.fy0;
   const double bat = T.bt * at_eq;
   double t = T.dt * std::cos(T.ct * std::atan(bat - T.et * (bat - std::atan(bat)))) * s.cos_aprime;  // 4.E73
   t *= p.LFZO;  // MFeval (as TNO's solver)
@@ -275,8 +275,8 @@ Core forces(const TirFile& tf, const Point& s, const MfOptions& o) {
     t *= s.red;
     mzr *= s.red;
   }
-  if (mf5)
-    c.mz = -t * (c.fy - fy_sub.svyk) + mzr + arm * c.fx;  // MF 5.2
+  if (mf5)  // MF 5.2, with S_Vyk of the zero-camber mu_y (MFeval)
+    c.mz = -t * (c.fy - combined_fy(p, s, gy, y0.fy0, y0.muy, lim).svyk) + mzr + arm * c.fx;
   else
     c.mz = -t * T.fy_prime + mzr + arm * c.fx;  // 4.E71, 4.E72
 
