@@ -30,6 +30,7 @@ add_library(tl_core
   plant/bullet_car_build.cpp
   sim/driver.cpp
   sim/metrics.cpp
+  sim/metric_table.cpp
   sim/simulation.cpp
   io/atomic_file.cpp
   io/format.cpp

@@ -26,7 +26,7 @@ const char* const kUsageText =
     "                    --vary key=uniform(a,b)|normal(m,s)|choice(v1,...)]... [--set ...] [--compare]\n"
     "                    [-j N] [--shard I/N] [--csv] [--metric NAME]... [--no-plots] [--quiet] [--dry-run]\n"
     "  tractionlab merge DIR... [--out DIR] [--metric NAME]... [--no-plots]\n"
-    "  tractionlab schema [--markdown | --json]\n"
+    "  tractionlab schema [--markdown | --json | --metrics]\n"
     "run:     DIR/timeseries.csv, DIR/summary.json (default DIR: results/<scenario name>)\n"
     "compare: DIR/on/, DIR/off/ (controller.type: none), DIR/comparison.json, DIR/comparison.md, DIR/plots/*.png;\n"
     "         with --controllers ({controllers}): DIR/<controller>/ each\n"
@@ -35,7 +35,7 @@ const char* const kUsageText =
     "check:   validate the scenario only\n"
     "sweep:   DIR/manifest.json, DIR/runs/<id>/, DIR/sweep.csv, DIR/plots/ (README, Sweeps)\n"
     "merge:   shards' DIR... into one sweep.csv and plots\n"
-    "schema:  every scenario key (unit, default, range, meaning) as Markdown tables or a JSON Schema\n"
+    "schema:  every scenario key (unit, default, range, meaning) as Markdown tables or a JSON Schema; the metrics\n"
     "exit status: 0 all expectations hold, 1 an expectation fails, 2 bad input, 3 non-finite state,\n"
     "             4 I/O failure (an output cannot be written: --out, disk full, stdout, gnuplot), 5 internal error\n"
     "             (sweep: 1 a run failed without a summary; merge: 1 runs are missing)\n";

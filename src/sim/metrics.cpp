@@ -11,19 +11,20 @@ constexpr int kMaxWheels = 4;
 
 const std::vector<std::string>& metric_names() {
   static const std::vector<std::string> names = [] {
-    std::vector<std::string> n = {
-        "stopping_distance_m", "stopping_time_s", "mean_decel_mps2", "mfdd_mps2", "peak_decel_mps2",
-        "z_al",  // ECE R13-H: 0.849 / t(45 -> 15 km/h)
-        "k_m", "epsilon",  // metrics.adhesion_utilisation: k_M without ABS, epsilon = z_al / k_m
-        "wheel_lock_time_s", "lock_time_active_s", "slip_rms_error", "slip_band_fraction", "max_slip", "min_slip",
-        "final_speed_mps", "final_time_s", "final_distance_m", "mu_est_final", "controller_active_time_s",
-        "peak_yaw_rate_radps", "heading_change_rad", "lateral_deviation_m", "final_heading_rad",
-        "final_lateral_m", "path_deviation_m", "window_decel_mps2",
-        "max_joint_drift_m", "rest_max_speed_mps", "rest_max_wheel_speed_mps", "rest_creep_m", "rest_fx_sign_changes"};
+    std::vector<std::string> n;
+    for (const auto& row : metric_rows()) n.push_back(row.name);
     for (int i = 0; i < kMaxWheels; ++i) n.push_back("w" + std::to_string(i) + "_lock_time_s");
     return n;
   }();
   return names;
+}
+
+std::string metrics_markdown() {
+  std::string o = "| key | unit | definition |\n|---|---|---|\n";
+  auto line = [&](const std::string& k, const char* u, const char* d) { o += "| `" + k + "` | " + u + " | " + d + " |\n"; };
+  for (const auto& row : metric_rows()) line(row.name, row.unit, row.definition);
+  for (int i = 0; i < kMaxWheels; ++i) line("w" + std::to_string(i) + "_lock_time_s", kWheelLockUnit, kWheelLockDefinition);
+  return o;
 }
 
 MetricAccumulator::MetricAccumulator(double stop_speed, double slip_band, double settle_time, int n_wheels,

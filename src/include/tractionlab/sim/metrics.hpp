@@ -4,6 +4,7 @@
 
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,19 @@ namespace tl {
 /// Every metric a scenario's `expect:` may bound, in summary.json order
 /// (per-wheel metrics w{i}_... included for wheels 0..3).
 const std::vector<std::string>& metric_names();
+
+/// One metric: its name in summary.json and `expect:`, unit, definition (metric_table.cpp).
+struct MetricRow {
+  const char* name;
+  const char* unit;
+  const char* definition;
+};
+/// Every metric but the per-wheel lock times w0..w3_lock_time_s (which follow, kMaxWheels of them).
+std::span<const MetricRow> metric_rows();
+extern const char* const kWheelLockUnit;
+extern const char* const kWheelLockDefinition;
+/// The metrics as a Markdown table (docs/metrics.md).
+std::string metrics_markdown();
 
 /// Metric values; empty = null (e.g. no stop within the run).
 using MetricValues = std::map<std::string, std::optional<double>>;
