@@ -10,6 +10,7 @@ endif()
 
 option(TL_ENABLE_RENDER "Build the OSMesa frame renderer (render/); needs libosmesa6-dev, libfreetype-dev, libpng-dev" ON)
 option(TL_WERROR "Treat warnings in tractionlab's own code as errors" ON)
+include(GNUInstallDirs)
 # Link-time optimisation: the car's force element calls small tire functions in
 # another library every wheel and step; inlining them across libraries takes the
 # car's step from 5.7-7.4 us to 3.9-4.3 us (docs/benchmarks.md). The output is
@@ -33,11 +34,14 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Warnings for our own targets only (Debian headers come in as SYSTEM includes).
 add_library(tl_warnings INTERFACE)
-target_compile_options(tl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+# BUILD_INTERFACE: the installed libraries carry a link-only reference to this
+# target (cmake/install.cmake exports it empty), never the flags.
+set(tl_warning_flags -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -Wno-restrict)  # GCC 12 false positives in std::string concatenation (GCC bug 105329)
 if(TL_WERROR)
-  target_compile_options(tl_warnings INTERFACE -Werror)
+  list(APPEND tl_warning_flags -Werror)
 endif()
+target_compile_options(tl_warnings INTERFACE "$<BUILD_INTERFACE:${tl_warning_flags}>")
 
 add_subdirectory(tire)
 add_subdirectory(controllers)
@@ -58,6 +62,9 @@ if(BUILD_TESTING)
              COMMAND tractionlab run "${scn}" --out "${CMAKE_CURRENT_BINARY_DIR}/scenario-out/${name}" --quiet)
     set_tests_properties("scenario/${name}" PROPERTIES LABELS scenario)
   endforeach()
+  add_subdirectory(tests/install)
 endif()
 
 add_subdirectory(bench EXCLUDE_FROM_ALL)
+
+include(cmake/install.cmake)

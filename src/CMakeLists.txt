@@ -42,3 +42,14 @@ if(TL_ENABLE_RENDER)
   add_dependencies(tractionlab tractionlab_frames)
   target_compile_definitions(tractionlab PRIVATE TL_HAVE_RENDER=1)
 endif()
+
+# Install interface (cmake/install.cmake): tl_core's headers from the source tree
+# in a build, from PREFIX/include in an install; consumers need C++20.
+set_property(TARGET tl_core PROPERTY INTERFACE_INCLUDE_DIRECTORIES
+             "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_compile_features(tl_core PUBLIC cxx_std_20)
+# An installed CLI finds the frames module in LIBDIR/tractionlab, relative to its own folder.
+if(TL_ENABLE_RENDER)
+  file(RELATIVE_PATH _tl_frames_rel "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}/tractionlab")
+  target_compile_definitions(tractionlab PRIVATE TL_FRAMES_MODULE_RELDIR="${_tl_frames_rel}")
+endif()

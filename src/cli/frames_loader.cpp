@@ -10,10 +10,15 @@ namespace tl::cli {
 
 std::unique_ptr<FrameRecorderApi> make_frame_recorder(const FrameRequest& req, const Scenario& sc,
                                                       const std::vector<std::string>& labels) {
-  // The module sits beside the executable (the build and an install alike).
+  // The module sits beside the executable in the build tree; an install puts it in
+  // TL_FRAMES_MODULE_RELDIR (LIBDIR/tractionlab) relative to the executable's folder.
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const std::string path = (ec ? std::filesystem::path(".") : exe.parent_path()) / "libtractionlab_frames.so";
+  const std::filesystem::path dir = ec ? std::filesystem::path(".") : exe.parent_path();
+  std::string path = dir / "libtractionlab_frames.so";
+#ifdef TL_FRAMES_MODULE_RELDIR
+  if (!std::filesystem::exists(path)) path = (dir / TL_FRAMES_MODULE_RELDIR / "libtractionlab_frames.so").lexically_normal();
+#endif
   void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!h) {
     const char* why = ::dlerror();

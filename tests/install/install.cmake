@@ -1,0 +1,58 @@
+# Run as: cmake -DBUILD=... -DSRC=... -DWORK=... -DCXX=... -DBUILD_TYPE=... -DFLAGS=... -DRENDER=ON|OFF -P install.cmake
+# 1. cmake --install BUILD --prefix WORK/prefix (the already built tree; nothing is rebuilt)
+# 2. configure and build tests/install/consumer against it (find_package(tractionlab)), run it
+# 3. the installed CLI: `run --frames` of a short paper run finds the installed
+#    frames module (nothing beside PREFIX/bin/tractionlab) and the font
+file(REMOVE_RECURSE "${WORK}")
+set(PREFIX "${WORK}/prefix")
+
+function(tl_step name)  # ARGN: the command
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE so ERROR_VARIABLE se)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${name}: exit ${rc}\ncommand: ${ARGN}\nstdout: ${so}\nstderr: ${se}")
+  endif()
+  set(out "${so}${se}" PARENT_SCOPE)
+endfunction()
+
+tl_step("install" "${CMAKE_COMMAND}" --install "${BUILD}" --prefix "${PREFIX}")
+
+foreach(f bin/tractionlab include/tractionlab/scenario/scenario.hpp include/tractionlab/sim/simulation.hpp
+          include/tractionlab/tire/magic_formula.hpp include/tractionlab/controllers/controller.hpp)
+  if(NOT EXISTS "${PREFIX}/${f}")
+    message(FATAL_ERROR "not installed: ${PREFIX}/${f}")
+  endif()
+endforeach()
+file(GLOB_RECURSE config "${PREFIX}/*/tractionlabConfig.cmake")
+file(GLOB_RECURSE config_version "${PREFIX}/*/tractionlabConfigVersion.cmake")
+file(GLOB_RECURSE libs "${PREFIX}/*/libtl_*.a")
+if(NOT config OR NOT config_version)
+  message(FATAL_ERROR "no tractionlabConfig.cmake/tractionlabConfigVersion.cmake under ${PREFIX}")
+endif()
+list(LENGTH libs n_libs)
+if(NOT n_libs EQUAL 3)
+  message(FATAL_ERROR "expected libtl_core.a, libtl_tire.a, libtl_controllers.a under ${PREFIX}, found: ${libs}")
+endif()
+
+# The consumer: only the prefix on CMAKE_PREFIX_PATH; the compiler, build type and
+# (sanitizer) flags of the build, which its static libraries need.
+tl_step("consumer configure" "${CMAKE_COMMAND}" -S "${SRC}/tests/install/consumer" -B "${WORK}/consumer"
+        "-DCMAKE_PREFIX_PATH=${PREFIX}" "-DCMAKE_CXX_COMPILER=${CXX}" "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}"
+        "-DCMAKE_CXX_FLAGS=${FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${FLAGS}")
+tl_step("consumer build" "${CMAKE_COMMAND}" --build "${WORK}/consumer")
+tl_step("consumer run" "${WORK}/consumer/consumer" "${SRC}/scenarios/paper/elhadri-braking.yaml")
+message(STATUS "consumer: ${out}")
+
+if(RENDER)
+  if(EXISTS "${PREFIX}/bin/libtractionlab_frames.so")
+    message(FATAL_ERROR "the frames module must not be installed beside the executable")
+  endif()
+  tl_step("installed CLI --frames" "${PREFIX}/bin/tractionlab" run "${SRC}/scenarios/paper/elhadri-braking.yaml"
+          --out "${WORK}/run" --frames "${WORK}/frames" --no-csv --quiet
+          --set sim.duration=0.25 --set "expect={}" --set "render={fps: 20, width: 160, height: 90}")
+  file(GLOB frames "${WORK}/frames/frame_*.png")
+  list(LENGTH frames n)
+  if(NOT n EQUAL 6)  # floor(0.25 x 20) + 1
+    message(FATAL_ERROR "installed CLI: ${n} frames in ${WORK}/frames, expected 6\n${out}")
+  endif()
+  message(STATUS "installed CLI: ${n} frames")
+endif()
