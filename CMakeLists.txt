@@ -9,14 +9,22 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(TL_ENABLE_RENDER "Build the OSMesa frame renderer (render/); needs libosmesa6-dev, libfreetype-dev, libpng-dev" ON)
-option(TL_WERROR "Treat warnings in tractionlab's own code as errors" ON)
+# Warnings are errors only where the compiler is known (CI turns this on, .ci/run):
+# another compiler's new warnings must not break a user's build.
+option(TL_WERROR "Treat warnings in tractionlab's own code as errors" OFF)
+# AddressSanitizer + UndefinedBehaviorSanitizer on every target (tests included);
+# TL_FUZZ adds the libFuzzer target tests/fuzz (Clang only). See cmake/sanitize.cmake.
+option(TL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TL_FUZZ "Build the libFuzzer target tests/fuzz/fuzz_scenario (Clang only)" OFF)
 include(GNUInstallDirs)
 # Link-time optimisation: the car's force element calls small tire functions in
 # another library every wheel and step; inlining them across libraries takes the
 # car's step from 5.7-7.4 us to 3.9-4.3 us (docs/benchmarks.md). The output is
 # byte-identical (no fast-math; x86-64 without FMA contracts nothing).
 option(TL_LTO "Link-time optimisation in Release builds" ON)
-if(TL_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release")
+if(TL_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND TL_SANITIZE)
+  message(STATUS "Link-time optimisation off: TL_SANITIZE is on")
+elseif(TL_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release")
   include(CheckIPOSupported)
   check_ipo_supported(RESULT tl_ipo OUTPUT tl_ipo_why LANGUAGES CXX)
   if(tl_ipo)
@@ -36,12 +44,15 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(tl_warnings INTERFACE)
 # BUILD_INTERFACE: the installed libraries carry a link-only reference to this
 # target (cmake/install.cmake exports it empty), never the flags.
-set(tl_warning_flags -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-  -Wno-restrict)  # GCC 12 false positives in std::string concatenation (GCC bug 105329)
+set(tl_warning_flags -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND tl_warning_flags -Wno-restrict)  # GCC 12 false positives in std::string concatenation (GCC bug 105329)
+endif()
 if(TL_WERROR)
   list(APPEND tl_warning_flags -Werror)
 endif()
 target_compile_options(tl_warnings INTERFACE "$<BUILD_INTERFACE:${tl_warning_flags}>")
+include(cmake/sanitize.cmake)
 
 add_subdirectory(tire)
 add_subdirectory(controllers)
@@ -63,6 +74,9 @@ if(BUILD_TESTING)
     set_tests_properties("scenario/${name}" PROPERTIES LABELS scenario)
   endforeach()
   add_subdirectory(tests/install)
+  if(TL_FUZZ)
+    add_subdirectory(tests/fuzz)
+  endif()
 endif()
 
 add_subdirectory(bench EXCLUDE_FROM_ALL)

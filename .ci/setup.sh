@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Shared set-up for the two README commands: install the Debian packages that are
 # missing (as root; otherwise print the exact apt-get line and stop), then
-# configure and build in build/. Usage: source from main-job.sh / test.sh.
+# configure and build in build/ (not with TL_SETUP_NO_BUILD=1). Usage: source from
+# main-job.sh / test.sh / sanitize.sh.
 set -euo pipefail
 
 TL_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -15,6 +16,9 @@ TL_PACKAGES=(
   libosmesa6-dev libfreetype-dev libpng-dev fonts-dejavu-core ffmpeg
   parallel
 )
+# Extra packages of one script (a space-separated list, e.g. .ci/sanitize.sh's Clang).
+# shellcheck disable=SC2206
+TL_PACKAGES+=(${TL_EXTRA_PACKAGES:-})
 
 tl_missing_packages() {
   local p missing=()
@@ -43,9 +47,10 @@ tl_install() {
 }
 
 tl_build() {
-  cmake -S "$TL_ROOT" -B "$TL_BUILD" -DCMAKE_BUILD_TYPE=Release ${TL_CMAKE_ARGS:-} >/dev/null
+  # TL_WERROR=ON (CI, .ci/run): warnings are errors with the compiler CI installs.
+  cmake -S "$TL_ROOT" -B "$TL_BUILD" -DCMAKE_BUILD_TYPE=Release -DTL_WERROR="${TL_WERROR:-OFF}" ${TL_CMAKE_ARGS:-} >/dev/null
   cmake --build "$TL_BUILD" -j "$(nproc)"
 }
 
 tl_install
-tl_build
+[ "${TL_SETUP_NO_BUILD:-0}" = 1 ] || tl_build
