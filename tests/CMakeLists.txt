@@ -22,6 +22,9 @@ gtest_discover_tests(tl_tests DISCOVERY_TIMEOUT 60)
 add_executable(tl_alloc_test src/alloc_test.cpp)
 target_link_libraries(tl_alloc_test PRIVATE tl_core GTest::gtest_main tl_warnings)
 target_compile_definitions(tl_alloc_test PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# GCC 12 at -O2 (RelWithDebInfo) takes the replaced operator new for the built-in one
+# and warns that the replaced operator delete free()s its memory: a false positive.
+target_compile_options(tl_alloc_test PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
 gtest_discover_tests(tl_alloc_test DISCOVERY_TIMEOUT 60)
 
 # The CLI's contract: exit codes, messages naming FILE:LINE:COL, nothing written on bad input.
