@@ -4,8 +4,9 @@
 # tests) is compiled and linked with AddressSanitizer and UndefinedBehaviorSanitizer,
 # float-cast-overflow included (GCC's -fsanitize=undefined leaves it out), and any
 # report stops the process (-fno-sanitize-recover=all), so a ctest run fails on the
-# first finding. Works with Clang and GCC; CI uses Clang (.ci/sanitize.sh), which
-# also sets ASAN_OPTIONS/UBSAN_OPTIONS/LSAN_OPTIONS (.ci/lsan.supp).
+# first finding. CI builds it with Clang 14 (.ci/sanitize.sh; GCC accepts the same
+# flags, not run in CI); .ci/sanitize-env.sh sets ASAN_OPTIONS/UBSAN_OPTIONS/LSAN_OPTIONS
+# (.ci/lsan.supp).
 #
 # TL_FUZZ=ON (Clang only): tests/fuzz/fuzz_scenario, a libFuzzer target over the
 # scenario loader. The loader's sources (src/scenario/) get libFuzzer's coverage
