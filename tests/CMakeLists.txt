@@ -34,6 +34,10 @@ add_test(NAME cli/bad_input COMMAND ${CMAKE_COMMAND}
          -DTL=$<TARGET_FILE:tractionlab> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-bad-input
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.cmake)
 
+# The audit's hostile scenario inputs (issue 10): refused with a located message, nothing written.
+add_test(NAME cli/hostile_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_input.sh
+         $<TARGET_FILE:tractionlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-hostile-input)
+
 # The key tables of docs/scenarios.md are the schema the loader reads with.
 add_test(NAME docs/schema COMMAND ${CMAKE_COMMAND}
          -DTL=$<TARGET_FILE:tractionlab> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}
