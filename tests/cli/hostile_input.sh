@@ -38,14 +38,15 @@ bad hex-compare "must be a finite number" compare "$PAPER" --set road.mu=0x1p-1 
 bad hex-rear "controller.rear.slip_ref' must be a finite number" check "$CAR" --set "controller.rear={slip_ref: 0x1p-3}"
 
 # 3. A name is an identifier: no escape from results/, no empty name, valid UTF-8.
-for n in "../../../ESCAPED" "/tmp/ESCAPED" "a/b" ""; do
+tag="ESCAPED-$$"
+for n in "../../../$tag" "/tmp/$tag" "a/b" ""; do
   with name.yaml "^name: elhadri-braking" "name: '$n'"
   "$TL" run "$W/name.yaml" --quiet >"$W/name.log" 2>&1
   rc=$?
   [ $rc -eq 2 ] || fail "name '$n': exit $rc, expected 2"
   grep -qE "name.yaml:[0-9]+:[0-9]+: 'name' " "$W/name.log" || fail "name '$n': $(cat "$W/name.log")"
 done
-[ ! -e "$W/../ESCAPED" ] && [ ! -e /tmp/ESCAPED ] || fail "a name escaped the results folder"
+[ ! -e "$W/../$tag" ] && [ ! -e "/tmp/$tag" ] || fail "a name escaped the results folder"
 printf 'name: bad\xff\n' >"$W/utf.yaml"
 sed -n '/^description/,$p' "$PAPER" >>"$W/utf.yaml"
 "$TL" check "$W/utf.yaml" >"$W/utf.log" 2>&1
