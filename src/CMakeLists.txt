@@ -38,6 +38,8 @@ add_library(tl_core
   run/csv_writer.cpp
   run/summary.cpp
   run/dir_run.cpp
+  run/output_folder.cpp
+  run/output_estimate.cpp
   report/gnuplot.cpp
   report/comparison.cpp
   report/comparison_plots.cpp

@@ -46,6 +46,9 @@ gtest_discover_tests(tl_io_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli/io_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/io_errors.sh
          $<TARGET_FILE:tractionlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-io-errors)
 set_tests_properties(cli/io_errors PROPERTIES TIMEOUT 120)
+add_test(NAME cli/output_folders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_folders.sh
+         $<TARGET_FILE:tractionlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-output-folders)
+set_tests_properties(cli/output_folders PROPERTIES TIMEOUT 120)
 
 if(TL_ENABLE_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)

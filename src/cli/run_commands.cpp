@@ -1,4 +1,5 @@
 // tractionlab run / compare / check: one scenario, one run or several side by side.
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -17,6 +18,8 @@
 #include "tractionlab/report/comparison.hpp"
 #include "tractionlab/report/gnuplot.hpp"
 #include "tractionlab/run/dir_run.hpp"
+#include "tractionlab/run/output_estimate.hpp"
+#include "tractionlab/run/output_folder.hpp"
 #include "tractionlab/run/summary.hpp"
 #include "tractionlab/scenario/scenario.hpp"
 #include "tractionlab/study/execute_run.hpp"
@@ -82,15 +85,19 @@ FrameRequest frame_request(const Args& a, const Scenario& sc, const fs::path& di
 
 // Runs stepped in lockstep (for side-by-side frames), each into its folder; each
 // result completed by its studies (study/execute_run.hpp), then written.
-std::vector<RunResult> run_lockstep(const std::vector<Scenario>& scs, const std::vector<fs::path>& dirs,
-                                    const std::vector<std::string>& labels, bool csv, const FrameRequest& fr) {
-  // Refuse before any output folder exists.
+// Frames that cannot be written: refused before any output folder exists.
+void refuse_impossible_frames(const FrameRequest& fr) {
 #ifndef TL_HAVE_RENDER
   if (fr.any()) throw InputError("this build has no renderer (configure with -DTL_ENABLE_RENDER=ON)");
 #endif
   if (!fr.video.empty() && !io::find_program("ffmpeg"))  // the renderer's own words (render/src/frame_sink.cpp)
     throw InputError("render: ffmpeg is not on PATH, so no video can be written: install the Debian package 'ffmpeg', "
                      "or write PNG frames instead (--frames DIR)");
+}
+
+std::vector<RunResult> run_lockstep(const std::vector<Scenario>& scs, const std::vector<fs::path>& dirs,
+                                    const std::vector<std::string>& labels, bool csv, const FrameRequest& fr) {
+  refuse_impossible_frames(fr);
   std::vector<std::unique_ptr<DirRun>> runs;
   for (std::size_t i = 0; i < scs.size(); ++i) runs.push_back(std::make_unique<DirRun>(scs[i], dirs[i].string(), csv));
   std::vector<const Simulation*> sims;
@@ -128,6 +135,30 @@ std::vector<RunResult> run_lockstep(const std::vector<Scenario>& scs, const std:
   return out;
 }
 
+// A run that cannot fit on its disk is refused before it starts (exit 2): the
+// estimate (run/output_estimate.hpp) against statvfs's free space.
+void refuse_what_cannot_fit(const std::string& what, const fs::path& where, double bytes, const std::string& fix) {
+  const auto avail = free_bytes(where.string());
+  if (avail && bytes > *avail)
+    throw InputError(what + " may write up to about " + human_bytes(bytes) + " into " + where.string() + ", which has " +
+                     human_bytes(*avail) + " free; " + fix);
+}
+
+void refuse_outputs_that_cannot_fit(const std::vector<Scenario>& scs, const fs::path& dir, bool csv, const FrameRequest& fr) {
+  double bytes = 0.0;
+  for (const auto& s : scs) bytes += run_output_bytes(s, csv);
+  if (csv)
+    refuse_what_cannot_fit("the time series (" + io::shortest(csv_rows(scs.front())) + " rows x " +
+                               std::to_string(csv_columns(scs.front())) + " columns" +
+                               (scs.size() > 1 ? " x " + std::to_string(scs.size()) + " runs" : "") + ")",
+                           dir, bytes, "shorten sim.duration, set sim.output_rate, or run with --no-csv");
+  if (!fr.frames_dir.empty())
+    refuse_what_cannot_fit("the frames (" + io::shortest(std::floor(scs.front().sim.duration * scs.front().render.fps) + 1) +
+                               " PNG frames of " + std::to_string(scs.front().render.width) + "x" +
+                               std::to_string(scs.front().render.height) + ")",
+                           fr.frames_dir, frame_bytes(scs.front()), "lower render.fps or the frame size, or shorten sim.duration");
+}
+
 void report_failures(const Scenario& sc, const RunResult& r) {
   for (const auto& c : r.checks)
     if (!c.pass)
@@ -138,7 +169,9 @@ void report_failures(const Scenario& sc, const RunResult& r) {
 
 int cmd_run(const Args& a, const Scenario& sc) {
   const fs::path dir = a.out.empty() ? fs::path("results") / sc.name : fs::path(a.out);
-  const RunResult r = run_lockstep({sc}, {dir}, {name_of(sc.controller.type)}, a.csv, frame_request(a, sc, dir)).front();
+  const FrameRequest fr = frame_request(a, sc, dir);
+  refuse_outputs_that_cannot_fit({sc}, dir, a.csv, fr);
+  const RunResult r = run_lockstep({sc}, {dir}, {name_of(sc.controller.type)}, a.csv, fr).front();
   if (!a.quiet || r.status != RunStatus::Ok) std::cout << summary_table(sc, r);
   if (!a.quiet) std::cout << "  output: " << dir.string() << "\n";
   report_failures(sc, r);
@@ -173,7 +206,15 @@ int cmd_compare(const Args& a, const Scenario& base) {
   for (std::size_t i = 1; i < scs.size(); ++i) scs[i].expect.clear();  // the bounds describe the first run
   std::vector<fs::path> dirs;
   for (const auto& s : subdirs) dirs.push_back(dir / s);
-  const std::vector<RunResult> results = run_lockstep(scs, dirs, labels, true, frame_request(a, base, dir));
+  // The comparison's folder (run/output_folder.hpp): locked, its marker
+  // comparison.json and the rest of an earlier comparison removed, then each run's
+  // folder; comparison.json written last.
+  const FrameRequest fr = frame_request(a, base, dir);
+  refuse_impossible_frames(fr);
+  refuse_outputs_that_cannot_fit(scs, dir, true, fr);
+  fs::create_directories(dirs.front());  // a folder that cannot be made is named as the run's (DIR/on)
+  const OutputFolder folder(dir.string(), {"comparison.json", "comparison.md", "plots/"});
+  const std::vector<RunResult> results = run_lockstep(scs, dirs, labels, true, fr);
   std::vector<report::ComparedRun> runs;
   for (std::size_t i = 0; i < scs.size(); ++i) runs.push_back({labels[i], subdirs[i], &scs[i], &results[i]});
   std::vector<std::string> plots;
@@ -184,8 +225,8 @@ int cmd_compare(const Args& a, const Scenario& base) {
       std::cerr << "warning: gnuplot not found, no figures written (apt-get install gnuplot-nox)\n";
     }
   }
-  io::write_file_atomic((dir / "comparison.json").string(), report::comparison_json(runs));
   io::write_file_atomic((dir / "comparison.md").string(), report::comparison_markdown(runs, plots));
+  io::write_file_atomic((dir / "comparison.json").string(), report::comparison_json(runs));  // the marker, last
   if (!a.quiet) {
     for (std::size_t i = 0; i < scs.size(); ++i) std::cout << summary_table(scs[i], results[i]);
     std::cout << "  report: " << (dir / "comparison.md").string() << "\n";

@@ -22,6 +22,7 @@
 #include "options.hpp"
 #include "tractionlab/io/atomic_file.hpp"
 #include "tractionlab/io/read_file.hpp"
+#include "tractionlab/run/output_estimate.hpp"
 #include "tractionlab/scenario/scenario.hpp"
 #include "tractionlab/sim/metrics.hpp"
 #include "tractionlab/study/sweep.hpp"
@@ -31,6 +32,9 @@ namespace sw = tl::sweep;
 
 namespace tl::cli {
 namespace {
+
+// A sweep that runs lists every run in manifest.json and sweep.csv (in memory): at most this many.
+constexpr std::size_t kMaxListedRuns = 10000000;
 
 int default_jobs() {
   cpu_set_t set;
@@ -70,7 +74,8 @@ int sweep_main(int argc, char** argv) {
   bool csv = false, plots = true, quiet = false, dry = false;
   std::vector<std::string> metrics;
   std::string text;
-  std::vector<sw::RunSpec> runs;
+  std::optional<sw::Expansion> expansion;
+  double per_run_bytes = 0.0;  // run/output_estimate.hpp, of the scenario with --set
   try {
     auto jobs_value = [&](const std::string& opt, const std::string& v) { jobs = static_cast<int>(parse_long(opt, v)); };
     OptionParser p(" for sweep");
@@ -114,22 +119,49 @@ int sweep_main(int argc, char** argv) {
       throw ScenarioError(spec.file + ":1:1: cannot open the file (expected a readable scenario file)");
     }
     const Scenario base = load_scenario_text(text, spec.file, spec.sets);  // the file and --set alone
-    runs = sw::expand(spec);
-    sw::validate(spec, text, runs);  // every expanded scenario, before anything runs
+    expansion.emplace(spec);  // the runs as a stream: nothing is held per run
+    if (!dry && expansion->size() > kMaxListedRuns)
+      throw sw::SweepError("the sweep has " + std::to_string(expansion->size()) +
+                           " runs; manifest.json and sweep.csv list every run, so a sweep that runs has at most 1e7 "
+                           "(--dry-run lists any number; split the sweep with --set or a smaller --samples)");
+    // Every expanded scenario, before anything runs (a dry run: those it lists, so
+    // that any number of runs streams).
+    const std::size_t first = dry ? static_cast<std::size_t>(shard->index) : 0;
+    const std::size_t stride = dry ? static_cast<std::size_t>(shard->count) : 1;
+    for (std::size_t i = first; i < expansion->size(); i += stride) sw::validate_run(spec, text, expansion->at(i));
     if (out.empty()) out = (fs::path("results") / (base.name + "-sweep")).string();
+    per_run_bytes = run_output_bytes(base, csv);
   } catch (...) {
     return report_exception(prefix);
   }
 
-  const auto positions = sw::shard_positions(runs.size(), *shard);
-  if (dry) {
-    std::cout << runs.size() << " runs; shard " << shard->index << "/" << shard->count << " has " << positions.size() << "\n";
-    for (std::size_t p : positions) {
-      std::cout << runs[p].id << "  seed " << runs[p].seed;
-      for (const auto& [k, v] : runs[p].values) std::cout << "  " << k << "=" << v;
+  const std::size_t n_runs = expansion->size();
+  const auto k = static_cast<std::size_t>(shard->index), n = static_cast<std::size_t>(shard->count);
+  if (dry) {  // streamed: any number of runs in constant memory
+    std::cout << n_runs << " runs; shard " << shard->index << "/" << shard->count << " has "
+              << (n_runs > k ? (n_runs - k + n - 1) / n : 0) << "\n";
+    for (std::size_t p = k; p < n_runs && std::cout; p += n) {
+      const sw::RunSpec r = expansion->at(p);
+      std::cout << r.id << "  seed " << r.seed;
+      for (const auto& [key, v] : r.values) std::cout << "  " << key << "=" << v;
       std::cout << "\n";
     }
     return kExitOk;
+  }
+  std::vector<sw::RunSpec> runs;  // at most kMaxListedRuns: the manifest lists them
+  std::vector<std::size_t> positions;
+  try {
+    runs = sw::expand(spec);
+    positions = sw::shard_positions(runs.size(), *shard);
+  } catch (...) {
+    return report_exception(prefix);
+  }
+  // What this shard's runs will write, before anything is (exit 2 if it cannot fit).
+  if (const auto avail = free_bytes(out); avail && per_run_bytes * static_cast<double>(positions.size()) > *avail) {
+    std::cerr << prefix << "the " << positions.size() << " runs of this shard may write up to about "
+              << human_bytes(per_run_bytes * static_cast<double>(positions.size())) << " into " << out << ", which has "
+              << human_bytes(*avail) << " free; " << (csv ? "leave out --csv, " : "") << "shorten sim.duration or split the sweep\n";
+    return kExitBadInput;
   }
 
   const fs::path od(out);
@@ -184,6 +216,9 @@ int sweep_main(int argc, char** argv) {
   if (!quiet)
     std::cout << "sweep: " << rep.ran << " run, " << rep.skipped << " already complete (resumed), " << rep.failed
               << " failed without a summary, " << fmt_duration(wall) << "\n";
+  if (rep.busy)
+    std::cerr << prefix << rep.busy << " runs were being written by another process (their folders are locked); "
+              << "rerun when it is done to collect them\n";
 
   // When every run of the manifest has a result here, write the table and figures.
   try {

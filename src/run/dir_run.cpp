@@ -8,8 +8,14 @@ namespace fs = std::filesystem;
 
 namespace tl {
 
-DirRun::DirRun(const Scenario& sc, const std::string& dir, bool csv) : dir_(dir) {
-  fs::create_directories(dir);
+const std::vector<std::string>& DirRun::owned_files() {
+  static const std::vector<std::string> names = {"summary.json", "timeseries.csv", "summary.json.part",
+                                                 "timeseries.csv.part", "error.txt"};
+  return names;
+}
+
+DirRun::DirRun(const Scenario& sc, const std::string& dir, bool csv, const std::string& run_id)
+    : dir_(dir), run_id_(run_id), folder_(dir, owned_files()) {
   if (csv) file_ = std::make_unique<io::PendingFile>((fs::path(dir) / "timeseries.csv").string());
   sim_ = std::make_unique<Simulation>(sc, file_ ? &file_->stream() : nullptr);
 }
@@ -17,7 +23,12 @@ DirRun::DirRun(const Scenario& sc, const std::string& dir, bool csv) : dir_(dir)
 void DirRun::finish(const RunResult& result) {
   sim_->finish_output();
   if (file_) file_->commit();
-  io::write_file_atomic((fs::path(dir_) / "summary.json").string(), summary_json(sim_->scenario(), result));
+  try {
+    io::write_file_atomic((fs::path(dir_) / "summary.json").string(), summary_json(sim_->scenario(), result, run_id_));
+  } catch (...) {
+    folder_.discard({"timeseries.csv"});  // no result without its marker
+    throw;
+  }
 }
 
 }  // namespace tl

@@ -21,9 +21,10 @@ const char* status_name(RunStatus s) {
   return "?";
 }
 
-std::string summary_json(const Scenario& sc, const RunResult& r) {
+std::string summary_json(const Scenario& sc, const RunResult& r, const std::string& run_id) {
   std::ostringstream o;
   o << "{\n";
+  if (!run_id.empty()) o << "  \"run\": " << json_string(run_id) << ",\n";
   o << "  \"scenario\": " << json_string(sc.name) << ",\n";
   o << "  \"file\": " << json_string(sc.file) << ",\n";
   o << "  \"plant\": " << json_string(name_of(sc.sim.plant)) << ",\n";

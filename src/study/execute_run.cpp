@@ -21,8 +21,8 @@ RunResult complete_result(const Simulation& sim) {
   return r;
 }
 
-RunResult execute_run(const Scenario& sc, const std::string& dir, bool csv) {
-  DirRun run(sc, dir, csv);
+RunResult execute_run(const Scenario& sc, const std::string& dir, bool csv, const std::string& run_id) {
+  DirRun run(sc, dir, csv, run_id);
   run.sim().run();
   const RunResult r = complete_result(run.sim());
   run.finish(r);

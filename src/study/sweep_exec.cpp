@@ -14,7 +14,11 @@
 #include <iostream>
 #include <optional>
 
+#include <yaml-cpp/yaml.h>
+
 #include "sweep_text.hpp"
+#include "tractionlab/io/read_file.hpp"
+#include "tractionlab/run/output_folder.hpp"
 #include "tractionlab/io/atomic_file.hpp"
 #include "tractionlab/study/execute_run.hpp"
 
@@ -34,8 +38,17 @@ const char* signal_name(int sig) {
 }  // namespace
 
 bool run_complete(const std::string& out, const std::string& id) {
+  const fs::path p = fs::path(out) / "runs" / id / "summary.json";
   std::error_code ec;
-  return fs::is_regular_file(fs::path(out) / "runs" / id / "summary.json", ec);
+  if (!fs::is_regular_file(p, ec)) return false;
+  // The marker of this run: it parses, and names this run and a status (a 0-byte or
+  // torn file, or another run's, is not done: the run is redone).
+  try {
+    const YAML::Node s = YAML::Load(io::read_file(p.string()));
+    return s.IsMap() && s["run"] && s["run"].IsScalar() && s["run"].Scalar() == id && s["status"] && s["status"].IsScalar();
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 namespace {
@@ -52,6 +65,9 @@ bool record_error(const fs::path& dir, const std::string& why) {
 
 // The status byte a worker answers for a run that threw (its error in error.txt).
 constexpr int kRunThrew = 4;
+// ... and for a run whose folder another process is writing (a task resubmitted
+// while the first still runs): that process owns the folder, nothing is recorded.
+constexpr int kRunBusy = 5;
 
 // One run inside a worker process: the scenario with the run's overrides, its
 // folder written by execute_run (summary.json last, so a complete run is one with
@@ -62,7 +78,9 @@ int run_one(const SweepSpec& spec, const std::string& text, const RunSpec& run, 
     std::vector<Override> ov = spec.sets;
     for (auto& o : run.overrides()) ov.push_back(o);
     const Scenario sc = load_scenario_text(text, spec.file, ov);
-    return static_cast<int>(execute_run(sc, dir.string(), csv).status);
+    return static_cast<int>(execute_run(sc, dir.string(), csv, run.id).status);
+  } catch (const FolderBusy&) {
+    return kRunBusy;
   } catch (const std::exception& e) {
     record_error(dir, one_line(e.what()));
   } catch (...) {
@@ -176,12 +194,13 @@ ExecReport execute(const SweepSpec& spec, const std::string& scenario_text, cons
     const std::uint64_t pos = p;
     if (!io::write_all(w.to, &pos, sizeof pos)) close_fd(w.to);  // it died: reaped below, the run recorded as failed
   };
-  auto finish = [&](std::size_t p, const std::string& why_if_missing) {
+  auto finish = [&](std::size_t p, const std::string& why_if_missing, bool busy = false) {
     ++done;
-    ++rep.ran;
     const RunSpec& r = runs[p];
     const fs::path dir = runs_dir / r.id;
-    if (!run_complete(out, r.id)) {
+    if (busy) ++rep.busy;
+    else ++rep.ran;
+    if (!busy && !run_complete(out, r.id)) {
       ++rep.failed;
       std::error_code ec;
       if (!fs::exists(dir / "error.txt", ec) && !record_error(dir, why_if_missing))
@@ -210,7 +229,7 @@ ExecReport execute(const SweepSpec& spec, const std::string& scenario_text, cons
       Worker& w = *who[i];
       unsigned char code = 0;
       if (read_all(w.from, &code, 1)) {
-        if (w.current) finish(*w.current, "exit status " + std::to_string(code) + " without a summary");
+        if (w.current) finish(*w.current, "exit status " + std::to_string(code) + " without a summary", code == kRunBusy);
         w.current.reset();
         assign(w);
         continue;

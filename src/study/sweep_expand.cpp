@@ -64,7 +64,7 @@ std::vector<std::string> columns(const SweepSpec& spec) {
   return c;
 }
 
-std::vector<RunSpec> expand(const SweepSpec& spec) {
+Expansion::Expansion(const SweepSpec& spec) : spec_(&spec) {
   if (spec.samples == 0) throw SweepError("--samples 0: zero samples (expected N >= 1)");
   if (spec.samples > 0 && spec.vary.empty())
     throw SweepError("--samples " + std::to_string(spec.samples) + ": nothing to draw (expected at least one --vary key=distribution)");
@@ -76,75 +76,85 @@ std::vector<RunSpec> expand(const SweepSpec& spec) {
   for (const auto& k : columns(spec))
     if (!keys.insert(k).second) throw SweepError("key '" + k + "' is varied twice (expected each key in one --grid or --vary)");
 
-  long points = 1;
+  points_ = 1;
   for (const auto& g : spec.grid) {
     if (g.values.empty()) throw SweepError("--grid " + g.spec + ": empty range");
-    points *= static_cast<long>(g.values.size());
-    if (points > 10000000) throw SweepError("more than 1e7 grid points");
+    points_ *= static_cast<long>(g.values.size());
+    if (points_ > 10000000) throw SweepError("more than 1e7 grid points");
   }
-  const long samples = std::max(1L, spec.samples);
-  const int wp = id_width(points), ws = id_width(samples);
+  samples_ = std::max(1L, spec.samples);
+  arms_ = spec.compare ? 2 : 1;
+  long total = 0;
+  if (__builtin_mul_overflow(points_, samples_, &total) || __builtin_mul_overflow(total, static_cast<long>(arms_), &total) ||
+      total > kMaxRuns)
+    throw SweepError((spec.samples > 0 ? "--samples " + std::to_string(spec.samples) + ": " : std::string()) + "the sweep has " +
+                     (total > 0 && total <= kMaxRuns * 1000 ? std::to_string(total) : std::string("more than 1e12")) +
+                     " runs (expected at most 1e9 runs: grid points x samples" + (spec.compare ? " x 2 arms" : "") + ")");
+  size_ = static_cast<std::size_t>(total);
+  wp_ = id_width(points_);
+  ws_ = id_width(samples_);
+}
 
-  // Draws of every sample, in --vary order, from the sample's own generator.
-  std::vector<std::vector<std::string>> draws(static_cast<std::size_t>(samples));
+// Position i in id order: the grid point slowest, then the sample, then the arm
+// ("off" sorts before "on"); the ids' zero padding makes that the ids' sort order.
+RunSpec Expansion::at(std::size_t i) const {
+  const SweepSpec& spec = *spec_;
+  const long arm = static_cast<long>(i % static_cast<std::size_t>(arms_));
+  const long j = static_cast<long>((i / static_cast<std::size_t>(arms_)) % static_cast<std::size_t>(samples_));
+  const long p = static_cast<long>(i / static_cast<std::size_t>(arms_) / static_cast<std::size_t>(samples_));
+  RunSpec r;
+  r.values.resize(spec.grid.size());
+  long rest = p;
+  for (std::size_t k = spec.grid.size(); k-- > 0;) {  // row-major: the last axis fastest
+    const long n = static_cast<long>(spec.grid[k].values.size());
+    r.values[k] = {spec.grid[k].key, spec.grid[k].values[static_cast<std::size_t>(rest % n)]};
+    rest /= n;
+  }
+  std::string id;
+  if (!spec.grid.empty()) id = "p" + pad(p, wp_);
   if (spec.samples > 0) {
-    for (long j = 0; j < samples; ++j) {
-      std::uint64_t st = sample_seed(spec.seed, j);
-      for (const auto& va : spec.vary) {
-        const Distribution& d = va.dist;
-        std::string v;
-        if (d.kind == Distribution::Kind::Uniform) {
-          v = shortest(d.a + (d.b - d.a) * uniform01(st));
-        } else if (d.kind == Distribution::Kind::Normal) {
-          const double u1 = 1.0 - uniform01(st), u2 = uniform01(st);  // u1 in (0, 1]
-          v = shortest(d.a + d.b * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2));
-        } else {
-          const auto n = d.choices.size();
-          v = d.choices[std::min(n - 1, static_cast<std::size_t>(uniform01(st) * static_cast<double>(n)))];
-        }
-        draws[static_cast<std::size_t>(j)].push_back(v);
+    id += (id.empty() ? "s" : "-s") + pad(j, ws_);
+    r.seed = sample_seed(spec.seed, j);
+    // The sample's draws, in --vary order, from the sample's own generator.
+    std::uint64_t st = r.seed;
+    for (const auto& va : spec.vary) {
+      const Distribution& d = va.dist;
+      std::string v;
+      if (d.kind == Distribution::Kind::Uniform) {
+        v = shortest(d.a + (d.b - d.a) * uniform01(st));
+      } else if (d.kind == Distribution::Kind::Normal) {
+        const double u1 = 1.0 - uniform01(st), u2 = uniform01(st);  // u1 in (0, 1]
+        v = shortest(d.a + d.b * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2));
+      } else {
+        const auto n = d.choices.size();
+        v = d.choices[std::min(n - 1, static_cast<std::size_t>(uniform01(st) * static_cast<double>(n)))];
       }
+      r.values.push_back({va.key, v});
     }
   }
+  if (spec.compare) {
+    const char* a = arm == 0 ? "off" : "on";
+    id = id.empty() ? a : id + "-" + a;
+    r.values.push_back({"arm", a});
+  }
+  r.id = id;
+  return r;
+}
 
+std::vector<RunSpec> expand(const SweepSpec& spec) {
+  const Expansion e(spec);
   std::vector<RunSpec> runs;
-  runs.reserve(static_cast<std::size_t>(points * samples * (spec.compare ? 2 : 1)));
-  for (long p = 0; p < points; ++p) {
-    std::vector<std::pair<std::string, std::string>> gv(spec.grid.size());
-    long rest = p;
-    for (std::size_t k = spec.grid.size(); k-- > 0;) {  // row-major: the last axis fastest
-      const long n = static_cast<long>(spec.grid[k].values.size());
-      gv[k] = {spec.grid[k].key, spec.grid[k].values[static_cast<std::size_t>(rest % n)]};
-      rest /= n;
-    }
-    for (long j = 0; j < samples; ++j) {
-      RunSpec r;
-      std::string id;
-      if (!spec.grid.empty()) id = "p" + pad(p, wp);
-      if (spec.samples > 0) id += (id.empty() ? "s" : "-s") + pad(j, ws);
-      r.seed = spec.samples > 0 ? sample_seed(spec.seed, j) : 0;
-      r.values = gv;
-      for (std::size_t k = 0; k < spec.vary.size(); ++k)
-        r.values.push_back({spec.vary[k].key, draws[static_cast<std::size_t>(j)][k]});
-      if (!spec.compare) {
-        r.id = id;
-        runs.push_back(r);
-        continue;
-      }
-      for (const char* arm : {"on", "off"}) {
-        RunSpec a = r;
-        a.id = id.empty() ? arm : id + "-" + arm;
-        a.values.push_back({"arm", arm});
-        runs.push_back(std::move(a));
-      }
-    }
-  }
-  std::sort(runs.begin(), runs.end(), [](const RunSpec& x, const RunSpec& y) { return x.id < y.id; });
+  runs.reserve(e.size());
+  for (std::size_t i = 0; i < e.size(); ++i) runs.push_back(e.at(i));
   return runs;
 }
 
 void validate(const SweepSpec& spec, const std::string& scenario_text, const std::vector<RunSpec>& runs) {
-  for (const auto& r : runs) {
+  for (const auto& r : runs) validate_run(spec, scenario_text, r);
+}
+
+void validate_run(const SweepSpec& spec, const std::string& scenario_text, const RunSpec& r) {
+  {
     std::vector<Override> ov = spec.sets;
     for (auto& o : r.overrides()) ov.push_back(o);
     try {

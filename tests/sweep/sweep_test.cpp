@@ -222,6 +222,46 @@ TEST(SweepShard, SlurmArrayEnvironment) {
   EXPECT_FALSE(shard_from_environment());
 }
 
+// The lazy expansion: position i is expand()'s i-th run, and any count is refused
+// with a message (issue 10 item 10: --samples 9223372036854775807 aborted).
+TEST(SweepExpansion, AtIsTheSortedExpansion) {
+  SweepSpec s;
+  s.file = "x.yaml";
+  s.grid = {parse_grid("road.mu=0.2:1.0:0.4"), parse_grid("controller.model_error=0,0.5")};
+  s.samples = 3;
+  s.seed = 9;
+  s.vary = {parse_vary("vehicle.mass=uniform(350,450)"), parse_vary("road.slope=choice(0,1)")};
+  s.compare = true;
+  const auto runs = expand(s);
+  const Expansion e(s);
+  ASSERT_EQ(e.size(), runs.size());
+  ASSERT_EQ(runs.size(), 3u * 2u * 3u * 2u);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const RunSpec r = e.at(i);
+    EXPECT_EQ(r.id, runs[i].id);
+    EXPECT_EQ(r.seed, runs[i].seed);
+    EXPECT_EQ(r.values, runs[i].values);
+    if (i) {
+      EXPECT_LT(runs[i - 1].id, runs[i].id);
+    }
+  }
+}
+
+TEST(SweepExpansion, AbsurdCountsAreRefused) {
+  SweepSpec s;
+  s.vary = {parse_vary("vehicle.mass=uniform(350,450)")};
+  s.samples = 9223372036854775807L;
+  EXPECT_NE(error_of([&] { Expansion e(s); }).find("--samples 9223372036854775807: the sweep has more than 1e12 runs"),
+            std::string::npos);
+  s.samples = 1000000001;
+  EXPECT_NE(error_of([&] { Expansion e(s); }).find("the sweep has 1000000001 runs (expected at most 1e9 runs"), std::string::npos);
+  s.samples = 100000000;  // 1e8: a stream, nothing held per run
+  const Expansion e(s);
+  EXPECT_EQ(e.size(), 100000000u);
+  EXPECT_EQ(e.at(99999999).id, "s99999999");
+  EXPECT_EQ(e.at(99999999).seed, sample_seed(1, 99999999));
+}
+
 TEST(SweepManifest, SameSweepSameBytes) {
   SweepSpec s = grid_spec();
   s.compare = true;

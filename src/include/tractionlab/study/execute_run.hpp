@@ -14,7 +14,8 @@ namespace tl {
 RunResult complete_result(const Simulation& sim);
 
 /// One whole run into DIR: DIR/timeseries.csv (if csv) and DIR/summary.json, each
-/// appearing only when complete. Creates DIR. Returns the completed result.
-RunResult execute_run(const Scenario& sc, const std::string& dir, bool csv);
+/// appearing only when complete (run/dir_run.hpp: locked, cleaned, summary last).
+/// Creates DIR. run_id: a sweep's run (summary.json's "run"). Returns the completed result.
+RunResult execute_run(const Scenario& sc, const std::string& dir, bool csv, const std::string& run_id = "");
 
 }  // namespace tl

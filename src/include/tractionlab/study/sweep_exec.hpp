@@ -21,9 +21,10 @@ struct ExecReport {
   std::size_t skipped = 0;   ///< already complete (resume)
   std::size_t ran = 0;
   std::size_t failed = 0;    ///< ended without a summary (error.txt written)
+  std::size_t busy = 0;      ///< left to another process writing its folder (locked: run/output_folder.hpp)
 };
 
-/// Is OUT/runs/<id> complete (a summary.json)?
+/// Is OUT/runs/<id> complete: a summary.json that parses and names this run ("run": id)?
 bool run_complete(const std::string& out, const std::string& id);
 
 /// Run these runs (skipping complete ones) in up to jobs child processes (fork: Bullet's

@@ -73,13 +73,36 @@ std::vector<std::string> range_values(double a, double b, double step, int decim
 /// The columns of sweep.csv that name a run's varied values: grid keys, vary keys, then "arm" with compare.
 std::vector<std::string> columns(const SweepSpec& spec);
 
-/// Every run, in expansion order (which is also id order). Throws SweepError on
-/// bad combinations: zero samples, --vary without --samples, nothing to sweep, a key twice.
+/// The most runs a sweep may have (grid points x samples x arms).
+inline constexpr long kMaxRuns = 1000000000;
+
+/// A sweep's runs, computed one at a time (any count is a stream: nothing is held
+/// per run). Position i in [0, size()) is the i-th run in id order. The
+/// constructor throws SweepError on bad combinations: zero samples, --vary without
+/// --samples, nothing to sweep, a key twice, more than 1e7 grid points or kMaxRuns runs.
+/// The spec must outlive it.
+class Expansion {
+ public:
+  explicit Expansion(const SweepSpec& spec);
+  std::size_t size() const { return size_; }
+  RunSpec at(std::size_t i) const;
+
+ private:
+  const SweepSpec* spec_;
+  long points_ = 1, samples_ = 1;
+  int arms_ = 1, wp_ = 4, ws_ = 4;
+  std::size_t size_ = 0;
+};
+
+/// Every run, in expansion order (which is also id order): Expansion's runs in a
+/// vector. Throws SweepError as Expansion does.
 std::vector<RunSpec> expand(const SweepSpec& spec);
 
 /// Load every run's scenario (strict validation) before anything runs; throws
 /// SweepError naming the run id and the scenario error.
 void validate(const SweepSpec& spec, const std::string& scenario_text, const std::vector<RunSpec>& runs);
+/// The same for one run.
+void validate_run(const SweepSpec& spec, const std::string& scenario_text, const RunSpec& run);
 
 /// splitmix64 step (public for tests): advances state, returns the next number.
 std::uint64_t splitmix64(std::uint64_t& state);
