@@ -1,8 +1,11 @@
 #!/bin/bash
-# A sweep as a Slurm job array: each array task runs one slice (tractionlab reads
-# SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT and SLURM_ARRAY_TASK_MIN), all into one
-# folder on a shared file system; every task uses the cores Slurm gives it. Resubmit
-# the same script to resume: complete runs are skipped. Then, once:
+# A sweep as a Slurm job array: each array task runs one slice, all into one folder
+# on a shared file system; every task uses the cores Slurm gives it. tractionlab
+# reads SLURM_ARRAY_TASK_ID, _COUNT, _MIN, _MAX and _STEP: any range works
+# (--array=0-15, 3-6, stepped 0-30:2, throttled 0-15%4); a list that is no range
+# (--array=1,3,5) is refused with the fix. Resubmit the same script (same --array)
+# to resume: complete runs are skipped, a run another task is still writing is left
+# to it. Then, once:
 #   tractionlab merge results/mu-error-sweep      (sweep.csv and plots/)
 #
 #   sbatch bench/sweep.sbatch

@@ -222,6 +222,83 @@ TEST(SweepShard, SlurmArrayEnvironment) {
   EXPECT_FALSE(shard_from_environment());
 }
 
+// Every legal Slurm array shape (issue 15 item 2): the environment Slurm gives each
+// task of --array=SPEC, and the slices must cover every run exactly once.
+struct SlurmArray {
+  std::vector<long> ids;  // the task ids Slurm starts
+  long min, max, step;    // SLURM_ARRAY_TASK_MIN, _MAX, _STEP as Slurm sets them
+};
+
+std::vector<Shard> slices_of(const SlurmArray& a) {
+  std::vector<Shard> out;
+  for (long id : a.ids) {
+    ::setenv("SLURM_ARRAY_TASK_ID", std::to_string(id).c_str(), 1);
+    ::setenv("SLURM_ARRAY_TASK_COUNT", std::to_string(a.ids.size()).c_str(), 1);
+    ::setenv("SLURM_ARRAY_TASK_MIN", std::to_string(a.min).c_str(), 1);
+    ::setenv("SLURM_ARRAY_TASK_MAX", std::to_string(a.max).c_str(), 1);
+    ::setenv("SLURM_ARRAY_TASK_STEP", std::to_string(a.step).c_str(), 1);
+    out.push_back(*shard_from_environment());
+  }
+  for (const char* v : {"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_MIN", "SLURM_ARRAY_TASK_MAX",
+                        "SLURM_ARRAY_TASK_STEP"})
+    ::unsetenv(v);
+  return out;
+}
+
+void expect_cover(const SlurmArray& a, std::size_t n_runs, const std::string& what) {
+  std::vector<int> seen(n_runs, 0);
+  for (const Shard& s : slices_of(a)) {
+    EXPECT_EQ(s.count, static_cast<long>(a.ids.size())) << what;
+    for (std::size_t p : shard_positions(n_runs, s)) ++seen[p];
+  }
+  for (std::size_t p = 0; p < n_runs; ++p) EXPECT_EQ(seen[p], 1) << what << ": run " << p;
+}
+
+TEST(SweepShard, EverySlurmRangeShape) {
+  expect_cover({{0, 1, 2, 3}, 0, 3, 1}, 18, "--array=0-3");
+  expect_cover({{0, 2, 4, 6}, 0, 6, 2}, 18, "--array=0-6:2 (the issue's reproduction: 9 of 18 runs were missing)");
+  expect_cover({{3, 4, 5, 6}, 3, 6, 1}, 18, "--array=3-6");
+  expect_cover({{1, 5, 9}, 1, 9, 4}, 18, "--array=1-10:4 (MAX is the last task, 9)");
+  expect_cover({{0, 2, 4, 6}, 0, 6, 2}, 18, "--array=0-6:2%2 (a throttle changes no variable)");
+  expect_cover({{7}, 7, 7, 1}, 18, "--array=7 (one task: the whole sweep)");
+  expect_cover({{0, 1, 2}, 0, 2, 1}, 2, "more tasks than runs");
+  // A task resubmitted alone after a cancel runs as the only task: the whole sweep
+  // (resume skips what is complete, a folder another task still writes is locked).
+  EXPECT_EQ(slices_of({{4}, 4, 4, 1}).front().index, 0);
+}
+
+TEST(SweepShard, SlurmListsWithoutAFormulaAreRefusedWithTheFix) {
+  ::setenv("SLURM_ARRAY_TASK_ID", "3", 1);  // --array=1,3,5: Slurm gives MIN 1, MAX 5, STEP 1, COUNT 3
+  ::setenv("SLURM_ARRAY_TASK_COUNT", "3", 1);
+  ::setenv("SLURM_ARRAY_TASK_MIN", "1", 1);
+  ::setenv("SLURM_ARRAY_TASK_MAX", "5", 1);
+  ::setenv("SLURM_ARRAY_TASK_STEP", "1", 1);
+  const std::string e = error_of([] { shard_from_environment(); });
+  EXPECT_NE(e.find("SLURM_ARRAY_TASK_ID=3, SLURM_ARRAY_TASK_COUNT=3, SLURM_ARRAY_TASK_MIN=1, SLURM_ARRAY_TASK_MAX=5, "
+                   "SLURM_ARRAY_TASK_STEP=1: the array's task ids are not a range"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("submit a range instead (--array=0-2, or A-B:S, with %K to throttle), or give each task its slice "
+                   "yourself with --shard I/3"),
+            std::string::npos)
+      << e;
+  ::setenv("SLURM_ARRAY_TASK_ID", "4", 1);  // --array=0-6:2 seen by a task off the steps: not a range either
+  ::setenv("SLURM_ARRAY_TASK_COUNT", "4", 1);
+  ::setenv("SLURM_ARRAY_TASK_MIN", "1", 1);
+  ::setenv("SLURM_ARRAY_TASK_MAX", "7", 1);
+  ::setenv("SLURM_ARRAY_TASK_STEP", "2", 1);
+  EXPECT_NE(error_of([] { shard_from_environment(); }).find("not a range"), std::string::npos);
+  ::setenv("SLURM_ARRAY_TASK_STEP", "0", 1);
+  EXPECT_NE(error_of([] { shard_from_environment(); }).find("expected SLURM_ARRAY_TASK_STEP >= 1"), std::string::npos);
+  ::setenv("SLURM_ARRAY_TASK_STEP", "x", 1);
+  EXPECT_NE(error_of([] { shard_from_environment(); }).find("expected whole numbers"), std::string::npos);
+  for (const char* v : {"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_MIN", "SLURM_ARRAY_TASK_MAX",
+                        "SLURM_ARRAY_TASK_STEP"})
+    ::unsetenv(v);
+  // A regular list (1,3,5 if Slurm reports STEP 2) is the range 1-5:2.
+  expect_cover({{1, 3, 5}, 1, 5, 2}, 10, "--array=1,3,5 with STEP 2");
+}
+
 // The lazy expansion: position i is expand()'s i-th run, and any count is refused
 // with a message (issue 10 item 10: --samples 9223372036854775807 aborted).
 TEST(SweepExpansion, AtIsTheSortedExpansion) {

@@ -15,7 +15,9 @@ struct Shard {
 };
 /// Parse "I/N" (0 <= I < N). Throws SweepError.
 Shard parse_shard(const std::string& s);
-/// From SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT (and SLURM_ARRAY_TASK_MIN, default 0), if set.
+/// From SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT, if set, with SLURM_ARRAY_TASK_MIN
+/// (default 0), _MAX and _STEP (default 1): slice (ID - MIN) / STEP of COUNT, for any range
+/// A-B:S (throttled or not). Throws SweepError for a list that is no such range, naming the fix.
 std::optional<Shard> shard_from_environment();
 /// The runs of a shard: positions i of the sorted run list with i % count == index (round robin,
 /// so that slow corners of a grid spread over the shards).
