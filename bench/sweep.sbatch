@@ -8,7 +8,9 @@
 # to it. Then, once:
 #   tractionlab merge results/mu-error-sweep      (sweep.csv and plots/)
 #
-#   sbatch bench/sweep.sbatch
+#   sbatch bench/sweep.sbatch                     the sweep below
+#   sbatch --array=0-6:2 bench/sweep.sbatch FILE --out DIR --grid ...   any other sweep
+#                                                  (the arguments replace the sweep below)
 #SBATCH --job-name=tl-sweep
 #SBATCH --array=0-15
 #SBATCH --cpus-per-task=8
@@ -16,6 +18,9 @@
 #SBATCH --output=tl-sweep-%A_%a.log
 set -eu
 TL=${TL:-build/src/tractionlab}
+if [ $# -gt 0 ]; then
+  exec "$TL" sweep "$@" -j "${SLURM_CPUS_PER_TASK:-1}" --quiet --no-plots
+fi
 "$TL" sweep scenarios/paper/elhadri-braking.yaml --out results/mu-error-sweep \
   --grid road.mu=0.2:1.0:0.05 --grid controller.model_error=0:0.5:0.05 --compare \
   --set sim.duration=10 --set controller.active=[1.1,10] \
