@@ -40,6 +40,11 @@ std::vector<MergedRow> collect(const Manifest& m, const std::vector<std::string>
       if (fs::is_regular_file(rd / "summary.json", ec)) {
         try {
           const YAML::Node s = YAML::Load(io::read_file((rd / "summary.json").string()));
+          if (s.IsMap() && s["run"] && s["run"].IsScalar() && s["run"].Scalar() != r.id) {  // copied from another run's folder
+            row.status = "error";
+            row.error = (rd / "summary.json").string() + ": the summary of run " + s["run"].Scalar() + ", not of " + r.id;
+            break;
+          }
           row.status = s["status"].as<std::string>();
           if (s["message"]) row.error = one_line(s["message"].as<std::string>());
           for (const auto& c : s["expectations"]) {

@@ -94,6 +94,10 @@ for id in p0000 p0001 p0002; do
   grep -q "\"run\": \"$id\"" sw/runs/$id/summary.json || fail "sw: $id not redone"
 done
 [ "$(grep -c ',ok,' sw/sweep.csv)" = 3 ] || fail "sw: sweep.csv $(cat sw/sweep.csv)"
+# merge: a summary copied from another run's folder is not this run's result.
+cp sw/runs/p0000/summary.json sw/runs/p0001/summary.json
+"$TL" merge sw --out swm --no-plots --quiet >/dev/null 2>&1
+grep -q '^p0001,0,0.6,error,.*the summary of run p0000, not of p0001' swm/sweep.csv || fail "merge: $(grep '^p0001' swm/sweep.csv)"
 
 # 6. A summary that cannot be written (the file-size limit set between the two files
 #    is not possible from outside, so: a folder planted at summary.json, which the
