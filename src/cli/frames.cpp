@@ -1,12 +1,33 @@
 #include "frames.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 
 #include "tractionlab/render/frame_sink.hpp"
 
 namespace tl::cli {
 namespace {
+
+// A frames folder holds one run's frames: an earlier run's frame_NNNNNN.png (and
+// their .part files) are removed before the first frame, so a shorter run leaves
+// none of a longer one's (README "Files appear only when complete").
+void remove_earlier_frames(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string n = it->path().filename().string();
+    std::size_t i = 6;
+    if (n.rfind("frame_", 0) != 0) continue;
+    while (i < n.size() && std::isdigit(static_cast<unsigned char>(n[i]))) ++i;
+    const std::string rest = n.substr(i);
+    if (i > 6 && (rest == ".png" || rest.rfind(".png.part", 0) == 0)) {
+      std::error_code rm;
+      fs::remove(it->path(), rm);
+    }
+  }
+}
 
 render::VehicleSnapshot snapshot(const Simulation& sim, const std::string& label) {
   const Scenario& sc = sim.scenario();
@@ -116,7 +137,10 @@ FrameRecorder::FrameRecorder(const FrameRequest& req, const Scenario& sc, const 
   total_ = static_cast<int>(std::floor(sc.sim.duration * fps_ + 1e-9)) + 1;
   o.expected_frames = total_;
   const render::RoadDescription road = road_of(sc);
-  if (!req.frames_dir.empty()) impl_->sinks.push_back(render::make_png_sink(req.frames_dir, o, road));
+  if (!req.frames_dir.empty()) {
+    remove_earlier_frames(req.frames_dir);
+    impl_->sinks.push_back(render::make_png_sink(req.frames_dir, o, road));
+  }
   if (!req.video.empty()) impl_->sinks.push_back(render::make_video_sink(req.video, o, road));
   impl_->labels = labels;
 }

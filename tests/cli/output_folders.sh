@@ -82,6 +82,16 @@ mkdir -p cmp/plots && echo old >cmp/plots/speeds.png && echo '{}' >cmp/compariso
 [ ! -e cmp/plots ] || fail "cmp: an earlier comparison's plots/ is left"
 grep -q '"runs"\|"on"' cmp/comparison.json || fail "cmp: comparison.json not rewritten"
 
+# 4b. Frames: a shorter run into the frames folder of a longer one leaves none of its frames.
+if "$TL" run "$PAPER" --set sim.duration=0.2 --set "expect={}" --set "render={fps: 10, width: 64, height: 48}" --no-csv \
+     --frames fr --out frrun --quiet >fr.log 2>&1; then
+  "$TL" run "$PAPER" --set sim.duration=0.1 --set "expect={}" --set "render={fps: 10, width: 64, height: 48}" --no-csv \
+    --frames fr --out frrun --quiet >fr.log 2>&1 || fail "frames: second run exit $? ($(cat fr.log))"
+  [ "$(ls fr | grep -c '^frame_.*\.png$')" = 2 ] || fail "frames: $(ls fr | tr '\n' ' ') (expected the 2 frames of the second run)"
+else
+  echo "note: no frames here ($(head -c 200 fr.log)): the frames folder case is not checked"
+fi
+
 # 5. A sweep: a 0-byte, a torn and another run's summary.json are not done.
 "$TL" sweep "$PAPER" "${SHORT[@]}" --grid road.mu=0.4,0.6,0.8 --out sw --quiet --no-plots -j1 || fail "sw: exit $?"
 grep -q '"run": "p0001"' sw/runs/p0001/summary.json || fail "sw: summary.json does not name its run"
