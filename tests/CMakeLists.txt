@@ -49,6 +49,11 @@ set_tests_properties(cli/io_errors PROPERTIES TIMEOUT 120)
 add_test(NAME cli/output_folders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_folders.sh
          $<TARGET_FILE:tractionlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-output-folders)
 set_tests_properties(cli/output_folders PROPERTIES TIMEOUT 120)
+if(TL_ENABLE_RENDER AND TARGET tractionlab_frames)
+  add_test(NAME cli/frames_module COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/frames_module.sh $<TARGET_FILE:tractionlab>
+           $<TARGET_FILE:tractionlab_frames> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-frames-module)
+  set_tests_properties(cli/frames_module PROPERTIES TIMEOUT 60)
+endif()
 
 if(TL_ENABLE_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)

@@ -182,3 +182,8 @@ extern "C" tl::cli::FrameRecorderApi* tractionlab_make_frame_recorder(const tl::
                                                                       const std::vector<std::string>* labels) {
   return new tl::cli::FrameRecorder(*req, *sc, *labels);
 }
+
+extern "C" const char* tractionlab_frames_abi() {
+  static const std::string abi = tl::cli::frames_abi();
+  return abi.c_str();
+}

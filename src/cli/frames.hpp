@@ -44,6 +44,18 @@ std::unique_ptr<FrameRecorderApi> make_frame_recorder(const FrameRequest& req, c
 using MakeRecorderFn = FrameRecorderApi* (*)(const FrameRequest*, const Scenario*, const std::vector<std::string>*);
 inline constexpr const char* kMakeRecorderSymbol = "tractionlab_make_frame_recorder";
 
+/// The layout the executable and the module share (the sizes of what crosses the
+/// boundary): a module built from other sources, such as a stale
+/// libtractionlab_frames.so beside a copied executable, is refused instead of
+/// called (it crashed). The module answers it through kAbiSymbol.
+inline std::string frames_abi() {
+  return "tl-frames/1 " + std::to_string(sizeof(Scenario)) + " " + std::to_string(sizeof(Simulation)) + " " +
+         std::to_string(sizeof(PlantState)) + " " + std::to_string(sizeof(FrameRequest)) + " " +
+         std::to_string(sizeof(RenderSpec));
+}
+using AbiFn = const char* (*)();
+inline constexpr const char* kAbiSymbol = "tractionlab_frames_abi";
+
 class FrameRecorder final : public FrameRecorderApi {
  public:
   FrameRecorder(const FrameRequest& req, const Scenario& sc, const std::vector<std::string>& labels);

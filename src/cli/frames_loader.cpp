@@ -58,6 +58,11 @@ std::unique_ptr<FrameRecorderApi> make_frame_recorder(const FrameRequest& req, c
     throw InputError("cannot load the renderer module " + path + ": " + (why ? why : "unknown error") +
                              " (rebuild with -DTL_ENABLE_RENDER=ON)");
   }
+  auto abi = reinterpret_cast<AbiFn>(::dlsym(h, kAbiSymbol));
+  if (!abi || frames_abi() != abi())
+    throw InputError("the renderer module " + path + " was built from other sources than this tractionlab (layout " +
+                     (abi ? std::string(abi()) : std::string("unknown: no ") + kAbiSymbol) + ", expected " + frames_abi() +
+                     "): rebuild it with this tractionlab, or remove it");
   auto make = reinterpret_cast<MakeRecorderFn>(::dlsym(h, kMakeRecorderSymbol));
   if (!make) throw InputError("the renderer module " + path + " has no " + kMakeRecorderSymbol);
   // The module stays loaded for the life of the process (its sinks own threads).
