@@ -12,6 +12,7 @@ add_executable(tl_tests
   controllers/baselines_test.cpp
   src/scenario_test.cpp
   src/quarter_car_test.cpp
+  src/tir_tire_test.cpp
   src/simulation_test.cpp
   src/car_test.cpp
   src/csv_writer_test.cpp

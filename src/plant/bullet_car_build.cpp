@@ -29,9 +29,16 @@ BulletCar::BulletCar(const Scenario& sc, CarWorldContext* shared, double y_offse
   // Standstill patch springs, critically damped against a quarter of the car.
   {
     const double fz = corner;
-    const double ck = tire::slip_stiffness(tp_.tire, fz, tp_.tire.mu0);
+    double ck = 0.0, ca = 0.0;
+    if (tp_.tir) {  // a .tir tire: the file's K_xk and |K_ya| at the corner load
+      const tire::MfOutput o = tir_longitudinal(tp_, 0.0, fz, 20.0, tp_.tire.mu0);
+      ck = o.kxk;
+      ca = std::abs(o.kya);
+    } else {
+      ck = tire::slip_stiffness(tp_.tire, fz, tp_.tire.mu0);
+      ca = tire::cornering_stiffness(lat_, fz, lat_.mu0);
+    }
     if (sc.tire.damping_auto) tp_.transient.damping = tire::critical_damping(ck, tp_.transient.relaxation_length, mass_ / 4.0);
-    const double ca = tire::cornering_stiffness(lat_, fz, lat_.mu0);
     c_lat_ = sc.tire.damping_auto ? tire::critical_damping(ca, sigma_y_, mass_ / 4.0) : tp_.transient.damping;
   }
 

@@ -29,6 +29,11 @@ std::string summary_json(const Scenario& sc, const RunResult& r) {
   o << "  \"plant\": " << json_string(name_of(sc.sim.plant)) << ",\n";
   o << "  \"controller\": " << json_string(name_of(sc.controller.type)) << ",\n";
   if (sc.car()) o << "  \"controller_rear\": " << json_string(name_of(sc.controller_rear.type)) << ",\n";
+  if (sc.tire.is_tir() && sc.tire.tir) {  // the .tir file and the coefficients it left at their MF defaults
+    o << "  \"tire_file\": " << json_string(sc.tire.tir->name) << ",\n  \"tire_defaulted\": [";
+    for (std::size_t i = 0; i < sc.tire.tir->defaulted.size(); ++i) o << (i ? ", " : "") << json_string(sc.tire.tir->defaulted[i]);
+    o << "],\n";
+  }
   o << "  \"status\": " << json_string(status_name(r.status)) << ",\n";
   if (!r.message.empty()) o << "  \"message\": " << json_string(r.message) << ",\n";
   o << "  \"steps\": " << r.steps << ",\n";

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -158,6 +159,22 @@ void read_expect(const Reader& r, const YAML::Node& e, const std::string& file, 
   }
 }
 
+// tire.file of model tir: relative to the scenario file; a malformed .tir is bad input
+// like a malformed scenario (its own FILE:LINE:COL).
+void read_tir_file(const Reader& r, const YAML::Node& tire, Scenario& sc) {
+  const YAML::Node fn = tire["file"];
+  const std::string& name = sc.tire.tir_file;
+  if (name.empty()) r.fail(fn, "tire.file", "'tire.file' is empty (expected the path of a .tir file, relative to the scenario)");
+  std::filesystem::path path(name);
+  if (path.is_relative()) path = std::filesystem::path(r.file()).parent_path() / path;
+  try {
+    sc.tire.tir = std::make_shared<const tire::TirFile>(tire::read_tir(path.lexically_normal().string()));
+  } catch (const tire::TirError& e) {
+    throw ScenarioError(e.what());  // FILE:LINE:COL of the .tir: what (expected ...)
+  }
+  if (sc.tire.tir_pressure && !(*sc.tire.tir_pressure > 0.0)) r.fail(tire["pressure"], "tire.pressure", "'tire.pressure' must be > 0 (Pa)");
+}
+
 YAML::Node parse_one_document(const std::string& text, const std::string& file) {
   std::vector<YAML::Node> docs;
   try {
@@ -244,14 +261,19 @@ Scenario load_scenario_text(const std::string& text, const std::string& file, co
   // tire: the model (longitudinal, then the car's lateral) decides the keys.
   if (!tire) r.required(root, "", "tire");
   if (tire.IsMap()) {
-    std::vector<std::string> names;
+    std::vector<std::string> lon_names, names;
+    for (const auto& row : kLonTireModels) lon_names.push_back(row.name);
     for (const auto& row : kTireModels) names.push_back(row.name);
-    if (tire["model"]) sc.tire.lon.model = find_named(std::span<const Named<tire::Model>>(kTireModels), r.choice(tire["model"], "tire.model", names))->value;
+    if (tire["model"]) {
+      sc.tire.model = find_named(std::span<const Named<TireModel>>(kLonTireModels), r.choice(tire["model"], "tire.model", lon_names))->value;
+      sc.tire.lon.model = sc.tire.model == TireModel::Pacejka89 ? tire::Model::Pacejka89 : tire::Model::Direct;
+    }
     const YAML::Node lat = tire["lateral"];
     if (sc.car() && lat && lat.IsMap() && lat["model"])
       sc.tire.lat.model = find_named(std::span<const Named<tire::Model>>(kTireModels), r.choice(lat["model"], "tire.lateral.model", names))->value;
   }
   fr.read_section(tire, "tire", [&] { describe(fr, sc.tire); });
+  if (sc.tire.is_tir()) read_tir_file(r, tire, sc);
 
   // road
   const YAML::Node rd = r.required(root, "", "road");

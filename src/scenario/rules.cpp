@@ -1,6 +1,11 @@
 #include "rules.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
+
+#include "tractionlab/tire/combined.hpp"
+#include "tractionlab/tire/mf61.hpp"
 
 namespace tl {
 namespace {
@@ -34,7 +39,59 @@ bool valid_utf8(const std::string& s) {
   return true;
 }
 
+// The paper's curve F(s) (positive braking, N) of a .tir tire: its pure longitudinal
+// MF at alpha = gamma = 0, on the road it was fitted on, at a speed above VXLOW.
+double tir_curve(const tire::TirFile& t, const tire::MfOptions& o, double fz, double pressure, double s) {
+  tire::MfInput in;
+  in.fz = fz;
+  in.kappa = tire::kappa_from_slip(s);
+  in.vx = 20.0;
+  in.pressure = pressure;
+  return -tire::evaluate(t, in, o).fx;
+}
+
 }  // namespace
+
+tire::MagicFormulaCoeffs fit_tir_curve(const tire::TirFile& t, double fz, double pressure) {
+  // The Magic Formula's standard identification (Pacejka, Tire and Vehicle Dynamics,
+  // sec. 4.3.1) of the braking half of the curve at the load fz: D from the peak,
+  // C from the sliding (s = 1) to peak ratio, B from the slip stiffness K_xk = B C D,
+  // E from the peak slip. Sh = Sv = 0.
+  tire::MfOptions o;
+  o.low_speed = false;
+  double s_m = 0.0, f_m = 0.0;
+  for (int i = 1; i <= 1000; ++i) {  // the peak on a 0.001 grid, then a golden-section refinement
+    const double s = 0.001 * i, f = tir_curve(t, o, fz, pressure, s);
+    if (f > f_m) {
+      f_m = f;
+      s_m = s;
+    }
+  }
+  double lo = std::max(0.0, s_m - 0.001), hi = std::min(1.0, s_m + 0.001);
+  for (int k = 0; k < 60; ++k) {
+    const double a = hi - (hi - lo) / std::numbers::phi, b = lo + (hi - lo) / std::numbers::phi;
+    if (tir_curve(t, o, fz, pressure, a) > tir_curve(t, o, fz, pressure, b)) hi = b;
+    else lo = a;
+  }
+  s_m = 0.5 * (lo + hi);
+  f_m = std::max(f_m, tir_curve(t, o, fz, pressure, s_m));
+  tire::MagicFormulaCoeffs c;
+  c.Sh = c.Sv = 0.0;
+  if (!(fz > 0.0) || !(f_m > 0.0)) return c;
+  c.D = f_m / fz;
+  const double ya = std::clamp(tir_curve(t, o, fz, pressure, 1.0) / f_m, 0.0, 1.0);
+  c.C = std::clamp(2.0 - 2.0 / std::numbers::pi * std::asin(ya), 1.0 + 1e-6, 2.0 - 1e-6);
+  tire::MfInput in;
+  in.fz = fz;
+  in.vx = 20.0;
+  in.pressure = pressure;
+  const double k = tire::evaluate(t, in, o).kxk / fz;  // dF/ds at s = 0 (kappa = -s there)
+  c.B = k > 0.0 ? k / (c.C * c.D) : 10.0;
+  const double bx = c.B * s_m;
+  const double den = bx - std::atan(bx);
+  c.E = den > 0.0 ? std::min(1.0, (bx - std::tan(std::numbers::pi / (2.0 * c.C))) / den) : 0.0;
+  return c;
+}
 
 void check_name(const Reader& r, const YAML::Node& n, const std::string& name) {
   const char* why = nullptr;
@@ -98,6 +155,16 @@ void check_timing(const Reader& r, const YAML::Node& root, const Scenario& sc) {
 }
 
 void derive(Scenario& sc) {
+  // A .tir tire: tire.lon is the B, C, D, E fit of its pure longitudinal curve at
+  // the static load of a quarter car (the car: a front corner), for the controller.
+  if (sc.tire.is_tir() && sc.tire.tir) {
+    const double g = 9.81;
+    const auto& c = sc.vehicle.car;
+    const double fz = sc.car() ? sc.vehicle.mass * g * (c.wheelbase - c.cg_to_front) / (2.0 * c.wheelbase) : sc.vehicle.mass * g;
+    sc.tire.lon.model = tire::Model::Direct;
+    sc.tire.lon.direct = fit_tir_curve(*sc.tire.tir, fz, sc.tire.tir_pressure.value_or(0.0));
+    sc.tire.lon.similarity = tire::Similarity::Linear;
+  }
   // The tire's lateral curve shares the road-friction treatment of the longitudinal one.
   sc.tire.lat.mu0 = sc.tire.lon.mu0;
   sc.tire.lat.similarity = sc.tire.lon.similarity;
@@ -120,6 +187,11 @@ void derive(Scenario& sc) {
   auto& mdl_r = sc.controller_rear.smc.model;
   mdl_r = mdl;
   sc.controller_rear.smc.max_brake_torque = sc.vehicle.max_brake_torque;
+  if (sc.car() && sc.tire.is_tir() && sc.tire.tir) {
+    const auto& c = sc.vehicle.car;
+    mdl_r.tire.direct = fit_tir_curve(*sc.tire.tir, sc.vehicle.mass * 9.81 * c.cg_to_front / (2.0 * c.wheelbase),
+                                      sc.tire.tir_pressure.value_or(0.0));
+  }
   if (sc.car()) {
     // Each wheel's controller models the corner it sits on: its static share of
     // the mass (front M b / 2L, rear M a / 2L) and a quarter of the drag.

@@ -20,4 +20,9 @@ void check_timing(const Reader& r, const YAML::Node& root, const Scenario& sc);
 /// the vehicle and the tire, the torque limits, the tire's lateral friction.
 void derive(Scenario& sc);
 
+/// B, C, D, E (Sh = Sv = 0) of eq. (9) fitted to the pure longitudinal MF curve of a
+/// .tir file at the load fz (N) and pressure (Pa; 0: INFLPRES), braking half:
+/// D = peak / F_z, C from the sliding-to-peak ratio, B = K_xk / (C D F_z), E from the peak slip.
+tire::MagicFormulaCoeffs fit_tir_curve(const tire::TirFile& t, double fz, double pressure);
+
 }  // namespace tl

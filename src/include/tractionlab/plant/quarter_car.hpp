@@ -13,7 +13,10 @@
 #pragma once
 
 #include "tractionlab/scenario/scenario.hpp"
+#include <memory>
+
 #include "tractionlab/tire/magic_formula.hpp"
+#include "tractionlab/tire/mf61.hpp"
 #include "tractionlab/tire/transient.hpp"
 
 namespace tl {
@@ -34,7 +37,18 @@ struct QuarterCarParams {
   double cz = 0.0;              ///< tire vertical damping, N s/m
   tire::LongitudinalParams tire{};
   tire::TransientParams transient{};
+  /// tire.model tir: the MF 6.1 file (null: the eq. (9) curve `tire`), its pressure (Pa,
+  /// 0: INFLPRES) and options (the MF's own low-speed model off: the transient slip and
+  /// the low-speed damping above do that; mu_ratio is set per call from mu / tire.mu0).
+  std::shared_ptr<const tire::TirFile> tir;
+  double tir_pressure = 0.0;
+  tire::MfOptions mf{};
 };
+
+/// The MF 6.1 operating point of a .tir tire at the paper's slip s (positive braking):
+/// kappa = kappa_from_slip(s), alpha = gamma = 0, vx = |v| (the slip already carries
+/// the direction of travel), road friction mu / p.tire.mu0.
+tire::MfOutput tir_longitudinal(const QuarterCarParams& p, double s, double fz, double v, double mu);
 
 QuarterCarParams quarter_car_params(const Scenario& sc);
 
