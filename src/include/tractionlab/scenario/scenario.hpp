@@ -277,8 +277,9 @@ void describe(V& v, TireSpec& t) {
   v.positive("relaxation_length", t.transient.relaxation_length, "m", "sigma: transient slip's relaxation length");
   v.def("auto").nonneg_or_auto("low_speed_damping", t.low_speed_damping, "N s/m", "c0 of the low-speed damping; auto: critical damping of the standstill patch spring");
   v.positive("low_speed_velocity", t.transient.v_low, "m/s", "speed below which the damping fades in");
+  // (The variant outside model_only: a quarter car's tir tire refuses these keys too.)
+  v.variant(!tir, "model magic_formula | pacejka89", lon_model, [&] {
   v.model_only(kCar, " (the quarter car has no lateral force)", [&] {
-    v.variant(!tir, "model magic_formula | pacejka89", lon_model, [&] {
     v.req(kCar).section("lateral", "the lateral curve (car)", [&] {
       v.def("magic_formula").choice("model", t.lat.model, kTireModels, "the lateral coefficient set");
       v.variant(t.lat.model == tire::Model::Direct, "model magic_formula", lat_model, [&] {
@@ -295,7 +296,9 @@ void describe(V& v, TireSpec& t) {
       });
     });
     v.choice("combined", t.combined.method, kCombinations, "combined slip");
-    });
+  });
+  });
+  v.model_only(kCar, " (the quarter car has no lateral force)", [&] {
     v.positive("lateral_relaxation_length", t.lateral_relaxation_length, "m", "sigma_y");
   });
   v.variant(!tir && lon.model == tire::Model::Pacejka89, "model pacejka89", lon_model, [&] {
