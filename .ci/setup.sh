@@ -15,6 +15,7 @@ TL_PACKAGES=(
   gnuplot-nox
   libosmesa6-dev libfreetype-dev libpng-dev fonts-dejavu-core ffmpeg
   parallel
+  slurm-wlm munge
 )
 # Extra packages of one script (a space-separated list, e.g. .ci/sanitize.sh's Clang).
 # shellcheck disable=SC2206

@@ -55,7 +55,9 @@ std::unique_ptr<FrameRecorderApi> make_frame_recorder(const FrameRequest& req, c
   const std::filesystem::path dir = ec ? std::filesystem::path(".") : exe.parent_path();
   std::string path = dir / "libtractionlab_frames.so";
 #ifdef TL_FRAMES_MODULE_RELDIR
-  if (!std::filesystem::exists(path)) path = (dir / TL_FRAMES_MODULE_RELDIR / "libtractionlab_frames.so").lexically_normal();
+  // The installed location only where it exists: otherwise the message names the build tree's.
+  const std::filesystem::path installed = (dir / TL_FRAMES_MODULE_RELDIR / "libtractionlab_frames.so").lexically_normal();
+  if (!std::filesystem::exists(path) && std::filesystem::exists(installed)) path = installed.string();
 #endif
   void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!h) {
