@@ -77,6 +77,8 @@ inline constexpr const char* kPacejkaA[18] = {"a0", "a1", "a2", "a3", "a4", "a5"
 inline constexpr Named<std::string_view> kCameras[] = {
     {"chase", "chase", "behind the vehicle"}, {"side", "side", "beside it, following"},
     {"top", "top", "from above"}, {"trackside", "trackside", "a fixed camera beside the road"}};
+inline constexpr Named<std::string_view> kLayouts[] = {
+    {"split", "split", "one view per run, stacked"}, {"ghost", "ghost", "all runs in one view, the others translucent"}};
 
 /// One axle's suspension (per wheel, along the chassis z axis).
 struct SuspensionSpec {
@@ -411,6 +413,9 @@ struct RenderSpec {
   int height = 720;           ///< px
   std::string camera = "side";  ///< chase | side | top | trackside
   bool hud = true;
+  bool forces = false;           ///< arrows of each tire's F_x, F_y
+  double skid_threshold = 0.3;   ///< slip above which a tire leaves a skid mark, 1
+  std::string layout = "split";  ///< compare: split | ghost
 };
 
 template <class V>
@@ -420,6 +425,9 @@ void describe(V& v, RenderSpec& r) {
   v.whole("height", r.height, 16, 7680, "pixels", true, "px", "frame height");
   v.choice_text("camera", r.camera, kCameras, "the camera");
   v.flag("hud", r.hud, "slip bars, mu, brake torque, ABS/TCS lamps");
+  v.flag("forces", r.forces, "arrows of each tire's F_x and F_y in the road plane, scaled to F_z");
+  v.nonneg("skid_threshold", r.skid_threshold, "1", "slip above which a tire leaves a skid mark (the car: sqrt(s^2 + tan^2 alpha))");
+  v.choice_text("layout", r.layout, kLayouts, "compare: one view per run (split) or all runs in one view (ghost)");
 }
 
 struct Expectation {
