@@ -35,6 +35,11 @@ render::VehicleSnapshot snapshot(const Simulation& sim, const std::string& label
     ws.brake_torque = std::abs(w.brake_torque);
     ws.drive_torque = c.drive_torque;
     ws.fz = w.fz;
+    ws.fx = w.fx;
+    ws.fy = w.fy;
+    ws.omega = w.omega;
+    ws.slip_angle = w.slip_angle;
+    if (i < sim.demand().wheels.size()) ws.brake_demand = sim.demand().wheels[i].brake;
     ws.abs_active = c.phase == ctrl::Phase::Braking;
     ws.tcs_active = c.phase == ctrl::Phase::Traction;
     v.wheels.push_back(ws);
@@ -49,6 +54,7 @@ render::RoadDescription road_of(const Scenario& sc) {
   rd.x_end = std::min(5000.0, v_max * sc.sim.duration * 1.2 + 60.0);
   rd.mu = sc.road.mu_time(0.0);
   rd.mu_varies_in_time = !sc.road.mu_time.is_constant();
+  for (const auto& p : sc.road.mu_time.points) rd.mu_levels.push_back(p.second);
   if (sc.road.has_zones) {
     const auto& pts = sc.road.mu_zones.points;
     for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -111,6 +117,9 @@ FrameRecorder::FrameRecorder(const FrameRequest& req, const Scenario& sc, const 
   o.fps = sc.render.fps;
   o.camera = sc.render.camera;
   o.hud = sc.render.hud;
+  o.forces = sc.render.forces;
+  o.skid_slip_threshold = sc.render.skid_threshold;
+  o.layout = sc.render.layout;
   o.progress = req.progress;
   fps_ = o.fps;
   total_ = static_cast<int>(std::floor(sc.sim.duration * fps_ + 1e-9)) + 1;

@@ -15,7 +15,10 @@ struct RenderOptions {
   double fps = 30.0;                 ///< frames per simulated second (> 0)
   std::string camera = "chase";      ///< chase | side | top | trackside
   bool hud = true;                   ///< draw the text/bar overlay
-  double skid_slip_threshold = 0.3;  ///< |slip| above which a wheel leaves a skid mark, 1
+  double skid_slip_threshold = 0.3;  ///< slip above which a wheel leaves a skid mark, 1 (a car's wheel:
+                                     ///< sqrt(slip^2 + tan^2 slip_angle)); the marks darken up to slip 1
+  bool forces = false;               ///< arrows of each tire's F_x and F_y in the road plane, |F| / F_z
+  std::string layout = "split";      ///< several runs: split (a view each) | ghost (one view, the others translucent)
   bool progress = true;              ///< print "frames done / total, rate" to stderr on long renders
   int expected_frames = 0;           ///< for the progress line (0 = unknown)
 };
@@ -47,7 +50,7 @@ std::unique_ptr<FrameSink> make_video_sink(const std::string& mp4_path, const Re
 bool ffmpeg_available();
 
 /// Throws std::invalid_argument naming the field if the options cannot be rendered
-/// (size <= 0 or absurd, fps <= 0, unknown camera). The sinks call it.
+/// (size <= 0 or absurd, fps <= 0, unknown camera or layout). The sinks call it.
 void validate(const RenderOptions&);
 
 }  // namespace tl::render

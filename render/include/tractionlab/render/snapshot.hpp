@@ -22,6 +22,11 @@ struct WheelSnapshot {
   double brake_torque = 0.0;  ///< applied brake torque magnitude, N m (>= 0)
   double drive_torque = 0.0;  ///< applied drive torque, N m (positive forward)
   double fz = 0.0;            ///< normal load, N (>= 0)
+  double fx = 0.0;            ///< tire force on the wheel along its heading, N (forward positive; braking < 0)
+  double fy = 0.0;            ///< lateral tire force, wheel frame, N (left positive)
+  double omega = 0.0;         ///< spin rate about the axle, rad/s, positive rolling forward (motion blur)
+  double slip_angle = 0.0;    ///< rad (car; 0 for the quarter car): skid marks use sqrt(slip^2 + tan^2)
+  double brake_demand = 0.0;  ///< brake torque the driver asks of this wheel, N m (>= 0): the brake lights
   bool abs_active = false;    ///< the controller is regulating braking slip now
   bool tcs_active = false;    ///< the controller is regulating traction slip now
 };
@@ -31,7 +36,8 @@ struct VehicleSnapshot {
   double t = 0.0;                                    ///< simulated time, s
   std::array<double, 3> chassis_position{};          ///< chassis centre of mass in the world, m
   std::array<double, 4> chassis_orientation{1, 0, 0, 0};  ///< quaternion w,x,y,z, world
-  std::array<double, 3> chassis_size{2.0, 1.0, 0.6}; ///< box drawn for the body: length, width, height, m
+  std::array<double, 3> chassis_size{2.0, 1.0, 0.6}; ///< body drawn: length, width, height, m (a car's height
+                                                     ///< is from the road; a quarter car's box is centred here)
   double speed = 0.0;                                ///< forward speed, m/s
   std::vector<WheelSnapshot> wheels;                 ///< 1 (quarter car) or 4 (FL, FR, RL, RR)
 };
@@ -58,6 +64,7 @@ struct RoadDescription {
   std::vector<FrictionZone> zones;       ///< empty: uniform road of friction `mu`
   double mu = 1.0;                       ///< friction where no zone applies
   bool mu_varies_in_time = false;        ///< a time schedule: colour the road by the mu under the wheel instead
+  std::vector<double> mu_levels;         ///< the frictions a time schedule takes (for the legend)
 };
 
 }  // namespace tl::render
