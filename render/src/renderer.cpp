@@ -50,7 +50,8 @@ void main() {
   vec4 base = aColor * uColor;
   float d = max(dot(aNormal, uLight), 0.0);
   float sky = 0.5 + 0.5 * aNormal.z;        // hemisphere ambient: faces up see more sky
-  float shade = mix(1.0, 0.30 + 0.18 * sky + 0.62 * d, uLit);
+  float lamp = step(0.25, dot(aNormal, aNormal));  // a zero normal: a lamp, unlit (emissive)
+  float shade = mix(1.0, 0.30 + 0.18 * sky + 0.62 * d, uLit * lamp);
   vColor = vec4(base.rgb * shade, base.a);
   gl_Position = uViewProj * (uModel * vec4(aPos, 1.0));
   vDepth = gl_Position.w;
@@ -99,6 +100,9 @@ const Rgba kSkyHorizon{0.74f, 0.84f, 0.94f, 1.0f};
 const Rgba kGrass{0.30f, 0.46f, 0.22f, 1.0f};
 const Rgba kPaint{0.92f, 0.92f, 0.90f, 1.0f};
 const Rgba kSkid{0.035f, 0.035f, 0.04f, 1.0f};
+const Rgba kForceX{1.0f, 0.80f, 0.10f, 1.0f};  // F_x arrows: amber
+const Rgba kForceY{0.15f, 0.85f, 1.0f, 1.0f};  // F_y arrows: cyan
+const Rgba kRing{0.88f, 0.88f, 0.90f, 1.0f};   // the friction circle
 const std::array<Rgba, 4> kBody{Rgba{0.78f, 0.10f, 0.08f, 1.0f}, Rgba{0.12f, 0.32f, 0.80f, 1.0f},
                                 Rgba{0.15f, 0.62f, 0.20f, 1.0f}, Rgba{0.85f, 0.65f, 0.10f, 1.0f}};
 
@@ -107,10 +111,13 @@ struct SurfaceLook {
   const char* name;
 };
 
+/// 0 dry, 1 wet, 2 snow, 3 ice: the class of a road surface of friction mu.
+int surface_class(double mu) { return mu >= 0.7 ? 0 : mu >= 0.4 ? 1 : mu >= 0.15 ? 2 : 3; }
+
 /// The look of a road surface of friction mu: dry asphalt, wet (darker, bluish), snow, ice.
 SurfaceLook surface_look(double mu) {
   if (mu >= 0.7) return {{0.25f, 0.25f, 0.26f, 1.0f}, "dry"};
-  if (mu >= 0.4) return {{0.12f, 0.15f, 0.22f, 1.0f}, "wet"};
+  if (mu >= 0.4) return {{0.15f, 0.19f, 0.28f, 1.0f}, "wet"};
   if (mu >= 0.15) return {{0.90f, 0.91f, 0.94f, 1.0f}, "snow"};
   return {{0.62f, 0.80f, 0.96f, 1.0f}, "ice"};
 }
@@ -162,20 +169,36 @@ struct WheelTrack {
   Eigen::Vector2d prev{0, 0};
 };
 
-struct ViewState {
+/// What one run leaves behind from frame to frame: skid marks, its path (trace), where it started.
+struct RunState {
   bool anchored = false;
   Vector3d anchor{0, 0, 0};  // trackside camera: chassis position in the first frame
   std::vector<WheelTrack> tracks;
   std::vector<Vertex> skid;
   bool skid_dirty = false;
   std::unique_ptr<detail::Mesh> skid_mesh = std::make_unique<detail::Mesh>();
+  bool have_path = false;
+  Eigen::Vector2d path_end{0, 0};
+  std::vector<Vertex> trace;
+  bool trace_dirty = false;
+  std::unique_ptr<detail::Mesh> trace_mesh = std::make_unique<detail::Mesh>();
+};
+
+struct ViewState {
   std::unique_ptr<detail::Mesh> dynamic_mesh = std::make_unique<detail::Mesh>();
+  std::unique_ptr<detail::Mesh> footprint_mesh = std::make_unique<detail::Mesh>();
   Matrix4d view_proj = Matrix4d::Identity();
   Vector3d eye{0, 0, 0};
   std::array<double, 4> car_box{0, 0, -1, -1};  // the own car on screen: x0, y0, x1, y1 (px); labels keep off it
   Rect rect;
   bool rendered = false;
 };
+
+/// |slip| for the skid marks: the car's wheels combine it with the slip angle.
+double combined_slip(const WheelSnapshot& w) {
+  const double t = std::tan(std::clamp(w.slip_angle, -1.4, 1.4));
+  return std::sqrt(w.slip * w.slip + t * t);
+}
 
 }  // namespace
 
@@ -187,6 +210,9 @@ void validate(const RenderOptions& o) {
   if (!(o.fps > 0.0) || !std::isfinite(o.fps)) throw std::invalid_argument("render: fps must be > 0");
   if (o.camera != "chase" && o.camera != "side" && o.camera != "top" && o.camera != "trackside") {
     throw std::invalid_argument("render: unknown camera '" + o.camera + "' (chase | side | top | trackside)");
+  }
+  if (o.layout != "split" && o.layout != "ghost") {
+    throw std::invalid_argument("render: unknown layout '" + o.layout + "' (split | ghost)");
   }
   if (!(o.skid_slip_threshold >= 0.0)) throw std::invalid_argument("render: skid_slip_threshold must be >= 0");
 }
@@ -205,16 +231,20 @@ struct Renderer::Impl {
   detail::Mesh posts;
   detail::Mesh2D overlay_mesh;
   std::vector<ViewState> views;
+  std::vector<RunState> runs;
+  std::vector<int> legend_surfaces;  // surface classes on this road (0 dry .. 3 ice), for the legend
   double last_t = -1e300;
   Vector3d light = Vector3d(0.35, -0.55, 0.76).normalized();
   int small = 0, large = 1;  // font size indices
   std::vector<Vertex> scratch;
-  std::vector<Vertex2D> scratch2d;
+  std::vector<Vertex2D> scratch2d, hud_scratch;
 
   static const RenderOptions& checked(const RenderOptions& o) {
     validate(o);  // before the context member is constructed
     return o;
   }
+
+  bool ghost_layout() const { return opt.layout == "ghost"; }
 
   Impl(const RenderOptions& o, const RoadDescription& r)
       : opt(checked(o)), road(r), init_buffer(static_cast<std::size_t>(4 * 16 * 16)) {
@@ -233,6 +263,12 @@ struct Renderer::Impl {
     const int large_px = std::max(11, static_cast<int>(std::lround(opt.height * 0.034)));
     font = std::make_unique<detail::FontAtlas>(TL_RENDER_FONT, std::vector<int>{small_px, large_px});
     build_static();
+    std::array<bool, 4> present{};
+    present[static_cast<std::size_t>(surface_class(road.mu))] = true;
+    for (const auto& z : road.zones) present[static_cast<std::size_t>(surface_class(z.mu))] = true;
+    for (double m : road.mu_levels) present[static_cast<std::size_t>(surface_class(m))] = true;
+    for (int k = 0; k < 4; ++k)
+      if (present[static_cast<std::size_t>(k)]) legend_surfaces.push_back(k);
   }
 
   // ------------------------------------------------------------ static scene
@@ -274,53 +310,71 @@ struct Renderer::Impl {
     posts.upload(p);
   }
 
-  // ------------------------------------------------------------ per view
-  static Rgba body_colour(std::size_t view) { return kBody[view % kBody.size()]; }
+  // ------------------------------------------------------------ per vehicle
+  static Rgba body_colour(std::size_t run) { return kBody[run % kBody.size()]; }
 
-  void add_body(std::vector<Vertex>& out, const VehicleSnapshot& v, const Rgba& col, bool ghost) const {
-    const Isometry3d T = Eigen::Translation3d(vec(v.chassis_position)) * quat(v.chassis_orientation);
-    const double L = v.chassis_size[0], W = v.chassis_size[1], H = v.chassis_size[2];
-    if (v.wheels.size() < 4) {
-      detail::add_box(out, T, Vector3d::Zero(), Vector3d(0.5 * L, 0.5 * W, 0.5 * H), col);
-      return;
-    }
-    // A car: lower body with wheel arches, glass cabin, roof; head and tail lamps
-    // show which way it faces. The arches are cut where the wheels are (in the
-    // chassis frame), so the rims stay visible from the side.
-    const double zb = -0.5 * H, zt = -0.5 * H + 0.55 * H;
-    double xf = -1e9, xr = 1e9, zw = 0, r = 0;
+  /// The body as drawn, in the chassis frame: shape (arches where the wheels are) and
+  /// the transform from the body's own frame (centred on the axles) to the world.
+  static detail::BodyShape body_shape(const VehicleSnapshot& v, Isometry3d& T) {
     const Eigen::Quaterniond qc = quat(v.chassis_orientation);
+    const double L = v.chassis_size[0], W = v.chassis_size[1], H = v.chassis_size[2];
+    detail::BodyShape b;
+    b.length = L;
+    b.width = W;
+    double ground = 0, cx = 0, r_max = 0;
+    std::vector<Vector3d> local;
     for (const auto& w : v.wheels) {
-      const Vector3d l = qc.conjugate() * (vec(w.position) - vec(v.chassis_position));
-      xf = std::max(xf, l.x());
-      xr = std::min(xr, l.x());
-      zw += l.z() / static_cast<double>(v.wheels.size());
-      r = std::max(r, w.radius);
+      local.push_back(qc.conjugate() * (vec(w.position) - vec(v.chassis_position)));
+      ground += (local.back().z() - w.radius) / static_cast<double>(v.wheels.size());
+      cx += local.back().x() / static_cast<double>(v.wheels.size());
+      r_max = std::max(r_max, w.radius);
     }
-    const double arch = 1.12 * r, za = std::clamp(zw + 1.08 * r, zb, zt);
-    auto slab = [&](double x0, double x1, double z0, double z1) {
-      if (x1 - x0 > 1e-3 && z1 - z0 > 1e-3) {
-        detail::add_box(out, T, Vector3d(0.5 * (x0 + x1), 0, 0.5 * (z0 + z1)),
-                        Vector3d(0.5 * (x1 - x0), 0.5 * W, 0.5 * (z1 - z0)), col);
-      }
-    };
-    slab(-0.5 * L, 0.5 * L, za, zt);
-    slab(std::min(xf + arch, 0.5 * L), 0.5 * L, zb, za);
-    slab(xr + arch, xf - arch, zb, za);
-    slab(-0.5 * L, std::max(xr - arch, -0.5 * L), zb, za);
-    if (ghost) return;
-    const Rgba glass{0.16f, 0.20f, 0.26f, 1};
-    detail::add_box(out, T, Vector3d(-0.06 * L, 0, 0.05 * H + 0.19 * H), Vector3d(0.24 * L, 0.42 * W, 0.19 * H), glass);
-    detail::add_box(out, T, Vector3d(-0.06 * L, 0, 0.43 * H + 0.035 * H), Vector3d(0.25 * L, 0.43 * W, 0.035 * H), col);
-    for (double s : {-1.0, 1.0}) {
-      detail::add_box(out, T, Vector3d(0.5 * L, s * 0.33 * W, -0.5 * H + 0.42 * H), Vector3d(0.012, 0.09 * W, 0.05 * H),
-                      Rgba{1.0f, 0.95f, 0.7f, 1});
-      detail::add_box(out, T, Vector3d(-0.5 * L, s * 0.33 * W, -0.5 * H + 0.42 * H),
-                      Vector3d(0.012, 0.09 * W, 0.05 * H), Rgba{0.9f, 0.05f, 0.05f, 1});
+    b.car = v.wheels.size() >= 4;
+    if (b.car) {
+      // A car's height counts from the road; the body is centred between the axles.
+      b.ground = ground;
+      b.bottom = ground + 0.11 * H;
+      b.top = ground + H;
+    } else {
+      // The quarter car's box as given, standing no lower than its wheel's road.
+      cx = 0;
+      b.ground = v.wheels.empty() ? -0.5 * H : ground;
+      b.bottom = -0.5 * H;
+      b.top = 0.5 * H;
     }
+    // One arch per axle (wheels at nearly the same x share it), cut 1.15 radii wide.
+    for (std::size_t i = 0; i < v.wheels.size(); ++i) {
+      const auto& w = v.wheels[i];
+      const Vector3d& l = local[i];
+      const double inner = b.car ? std::abs(l.y()) - 0.5 * w.width - 0.03 : 0.0;
+      bool merged = false;
+      for (auto& a : b.arches)
+        if (std::abs(a.x - (l.x() - cx)) < 0.5 * w.radius) {
+          a.x = 0.5 * (a.x + l.x() - cx);
+          a.z = 0.5 * (a.z + l.z());
+          a.inner_y = std::min(a.inner_y, inner);
+          merged = true;
+        }
+      if (!merged) b.arches.push_back({l.x() - cx, l.z(), 1.15 * w.radius, inner});
+    }
+    for (auto& a : b.arches)
+      if (a.inner_y < 0.05) a.inner_y = 0;
+    double demand = 0;
+    for (const auto& w : v.wheels) demand = std::max(demand, w.brake_demand);
+    b.brake = static_cast<float>(std::clamp(demand / 50.0, 0.0, 1.0));
+    (void)r_max;
+    T = Eigen::Translation3d(vec(v.chassis_position)) * qc * Eigen::Translation3d(cx, 0, 0);
+    return b;
   }
 
-  // Detailed wheels; rims only on the outer face when the wheel sits to one side of the chassis.
+  void add_vehicle_body(std::vector<Vertex>& out, const VehicleSnapshot& v, const Rgba& col, bool ghost) const {
+    Isometry3d T;
+    const detail::BodyShape b = body_shape(v, T);
+    detail::add_body(out, T, b, col, ghost);
+  }
+
+  // Detailed wheels; rims only on the outer face when the wheel sits to one side of the
+  // chassis. Each is blurred by the angle it turns in one frame's exposure (1 / fps).
   void add_wheels(std::vector<Vertex>& out, const VehicleSnapshot& v) const {
     const Eigen::Quaterniond qc = quat(v.chassis_orientation);
     for (const auto& w : v.wheels) {
@@ -328,7 +382,7 @@ struct Renderer::Impl {
       const int faces = lateral > 0.1 ? 2 : lateral < -0.1 ? 1 : 3;
       const Isometry3d T = Eigen::Translation3d(vec(w.position)) * quat(w.orientation) *
                            Eigen::AngleAxisd(w.spin_angle, Vector3d::UnitY());
-      detail::add_wheel(out, T, w.radius, w.width, faces);
+      detail::add_wheel(out, T, w.radius, w.width, faces, w.omega / opt.fps);
     }
   }
 
@@ -340,19 +394,46 @@ struct Renderer::Impl {
     }
   }
 
-  void update_skid(ViewState& s, const VehicleSnapshot& v) const {
+  // Arrows of F_x (along the wheel's heading) and F_y (across it) at the contact patch,
+  // 3 wheel radii per unit of |F| / F_z, and the friction circle mu F_z on that scale.
+  static void add_forces(std::vector<Vertex>& out, const VehicleSnapshot& v) {
+    for (const auto& w : v.wheels) {
+      if (!(w.fz > 1e-6)) continue;
+      const double S = 3.0 * w.radius, th = 0.25 * w.radius;
+      const Eigen::Quaterniond q = quat(w.orientation);
+      const Vector3d hx = q * Vector3d::UnitX(), hy = q * Vector3d::UnitY();
+      Eigen::Vector2d ex(hx.x(), hx.y()), ey(hy.x(), hy.y());
+      if (ex.norm() < 1e-6) continue;
+      ex.normalize();
+      ey = ey.norm() > 1e-6 ? Eigen::Vector2d(ey.normalized()) : Eigen::Vector2d(-ex.y(), ex.x());
+      const Vector3d c(w.position[0], w.position[1], std::max(0.0, w.position[2] - w.radius) + 0.5 * th + 0.01);
+      detail::add_ring(out, Vector3d(c.x(), c.y(), c.z() - 0.5 * th), std::max(0.0, w.mu) * S, 0.6 * th, kRing);
+      const double ax = w.fx / w.fz * S, ay = w.fy / w.fz * S;
+      detail::add_arrow(out, c, ax >= 0 ? ex : Eigen::Vector2d(-ex), std::abs(ax), th, kForceX);
+      detail::add_arrow(out, c, ay >= 0 ? ey : Eigen::Vector2d(-ey), std::abs(ay), th, kForceY);
+    }
+  }
+
+  void update_skid(RunState& s, const VehicleSnapshot& v, const Rgba& tint) const {
     s.tracks.resize(v.wheels.size());
+    const double thr = opt.skid_slip_threshold;
     for (std::size_t i = 0; i < v.wheels.size(); ++i) {
       const auto& w = v.wheels[i];
       const Eigen::Vector2d c(w.position[0], w.position[1]);
       WheelTrack& tr = s.tracks[i];
-      if (tr.have_prev && std::abs(w.slip) > opt.skid_slip_threshold) {
+      const double slip = combined_slip(w);
+      if (tr.have_prev && slip > thr) {
         const Eigen::Vector2d d = c - tr.prev;
         const double len = d.norm();
         if (len > 1e-4) {
+          // Darker with more slip: a wheel just past the threshold leaves a grey trace,
+          // a locked one (slip 1) a black band. Blended, stencilled once per pixel.
+          const double dark = std::clamp((slip - thr) / std::max(1.0 - thr, 1e-3), 0.0, 1.0);
+          Rgba col = tint;
+          col[3] = static_cast<float>(0.30 + 0.65 * dark);
           const Eigen::Vector2d n = Eigen::Vector2d(-d.y(), d.x()) / len * (0.42 * w.width);
           const Eigen::Vector2d ext = d / len * 0.02;  // overlap joints a little
-          detail::add_ground_quad(s.skid, {tr.prev - n - ext, c - n + ext, c + n + ext, tr.prev + n - ext}, kSkid);
+          detail::add_ground_quad(s.skid, {tr.prev - n - ext, c - n + ext, c + n + ext, tr.prev + n - ext}, col);
           s.skid_dirty = true;
         }
       }
@@ -361,35 +442,73 @@ struct Renderer::Impl {
     }
   }
 
+  // The chassis's path on the road, for the top view: a ribbon in the run's colour.
+  static void update_trace(RunState& s, const VehicleSnapshot& v, const Rgba& col) {
+    const Eigen::Vector2d c(v.chassis_position[0], v.chassis_position[1]);
+    if (!s.have_path) {
+      s.path_end = c;
+      s.have_path = true;
+      return;
+    }
+    const Eigen::Vector2d d = c - s.path_end;
+    const double len = d.norm();
+    if (len < 0.25) return;
+    const Eigen::Vector2d n = Eigen::Vector2d(-d.y(), d.x()) / len * 0.14, ext = d / len * 0.10;
+    detail::add_ground_quad(s.trace, {s.path_end - n - ext, c - n + ext, c + n + ext, s.path_end + n - ext}, col);
+    s.path_end = c;
+    s.trace_dirty = true;
+  }
+
   struct Camera {
     Vector3d eye, target, up{0, 0, 1};
     double fovy_deg = 45;
   };
 
-  Camera camera_for(const ViewState& s, const VehicleSnapshot& v) const {
-    const Vector3d p = vec(v.chassis_position);
+  // The camera of a view that tracks runs `shown` (one in the split layout, all in the ghost one).
+  Camera camera_for(const Frame& fr, const std::vector<std::size_t>& shown, const Rect& r) const {
+    Vector3d lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
+    double L = 0;
+    for (std::size_t i : shown) {
+      const Vector3d p = vec(fr.views[i].chassis_position);
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+      L = std::max(L, fr.views[i].chassis_size[0]);
+    }
+    const Vector3d p = 0.5 * (lo + hi);
+    const double spread_x = hi.x() - lo.x(), spread_y = hi.y() - lo.y();
+    const double aspect = double(std::max(r.w, 1)) / double(std::max(r.h, 1));
     Camera c;
     // Tracking cameras keep their distance in proportion to the body (a 4.4 m car,
-    // or a quarter-car rig of under a metre).
-    const double k = std::clamp(v.chassis_size[0] / 4.4, 0.45, 1.5);
+    // or a quarter-car rig of under a metre), and back off to keep every run in view.
+    const double k = std::clamp(L / 4.4, 0.45, 1.5);
     if (opt.camera == "chase") {
-      c.eye = p + Vector3d(-8.5 * k, 0, 3.2 * k);
+      // Behind and a little to the right: the rear, the right-hand wheels in their
+      // arches, and the road ahead.
+      c.eye = p + Vector3d(-8.0 * k, -3.0 * k, 3.0 * k);
       c.target = p + Vector3d(4.0 * k, 0, 0.2);
       c.fovy_deg = 45;
     } else if (opt.camera == "side") {
-      c.eye = Vector3d(p.x(), p.y() - 11.0 * k, 0.4 + 1.3 * k);
-      c.target = Vector3d(p.x(), p.y(), 0.55);
       c.fovy_deg = 36;
+      const double fit = (spread_x + L + 3.0) / (2.0 * std::tan(0.5 * c.fovy_deg * std::numbers::pi / 180.0) * aspect);
+      const double d = std::max(11.0 * k, fit), e = d / 11.0;
+      c.eye = Vector3d(p.x(), p.y() - d, 0.4 + 2.4 * e);
+      c.target = Vector3d(p.x(), p.y(), 0.45);
     } else if (opt.camera == "top") {
-      c.eye = Vector3d(p.x() + 4.0, p.y(), 28.0);
-      c.target = Vector3d(p.x() + 4.0, p.y(), 0.0);
-      c.up = Vector3d(0, 1, 0);
       c.fovy_deg = 40;
-    } else {  // trackside: fixed, set from where the car was in the first frame
+      const double t = 2.0 * std::tan(0.5 * c.fovy_deg * std::numbers::pi / 180.0);
+      // 24 m of road from top to bottom of a full-height view (12 m in a half-height one),
+      // at least the road's width and a margin; wide enough for every run shown.
+      const double extent = std::max(road.width + 5.0, 24.0 * double(r.h) / double(std::max(opt.height, 1)));
+      const double d = std::max({extent / t, (spread_x + L + 12.0) / (t * aspect), (spread_y + 8.0) / t});
+      c.eye = Vector3d(p.x() + 4.0 * k, p.y(), d);
+      c.target = Vector3d(p.x() + 4.0 * k, p.y(), 0.0);
+      c.up = Vector3d(0, 1, 0);
+    } else {  // trackside: fixed, set from where the first run was in the first frame
       // A spectator beside the braking zone: at 16:9 it sees from about 3 m behind the
       // start to 43 m after it.
-      c.eye = Vector3d(s.anchor.x() + 20.0, -25.0, 3.5);
-      c.target = Vector3d(s.anchor.x() + 20.0, 0.0, 0.6);
+      const Vector3d a = runs.empty() ? Vector3d::Zero() : runs[shown.front()].anchor;
+      c.eye = Vector3d(a.x() + 20.0, -25.0, 3.5);
+      c.target = Vector3d(a.x() + 20.0, 0.0, 0.6);
       c.fovy_deg = 55;
     }
     return c;
@@ -415,33 +534,56 @@ struct Renderer::Impl {
     font->add_text(out, size, s, x, y, c);
   }
 
-  void world_labels(std::vector<Vertex2D>& out, const ViewState& s) const {
+  void world_labels(std::vector<Vertex2D>& out, const ViewState& s, const Frame& fr,
+                    const std::vector<std::size_t>& shown, const std::vector<std::array<double, 4>>& panels) const {
+    const VehicleSnapshot& own = fr.views[shown.front()];
     const Rect& r = s.rect;
     auto inside = [&](const std::array<double, 2>& q, double margin) {
       return q[0] > r.x + margin && q[0] < r.x + r.w - margin && q[1] > r.y + margin && q[1] < r.y + r.h - margin;
     };
     // Labels keep off the own car and off each other (nearest placed first).
+    // ... and off the HUD's panels and the legend.
     std::vector<std::array<double, 4>> taken = {s.car_box};
+    for (const auto& p : panels) taken.push_back({p[0] - 2, p[1] - 2, p[2] + 2, p[3] + 2});
     auto on_car = [&](double x0, double y0, double x1, double y1) {
       for (const auto& b : taken)
         if (x1 > b[0] && x0 < b[2] && y1 > b[1] && y0 < b[3]) return true;
       taken.push_back({x0 - 2, y0 - 2, x1 + 2, y1 + 2});
       return false;
     };
+    // With friction that changes in time the road has no zones to label: the label
+    // rides under the (first) wheel and names the surface it is on now.
+    if (road.mu_varies_in_time && !own.wheels.empty()) {
+      const WheelSnapshot& w = own.wheels.front();
+      if (const auto q = project(s, Vector3d(w.position[0], w.position[1], 0.0))) {
+        const std::string t = std::string("\xCE\xBC ") + fmt("%.2f ", w.mu) + surface_look(w.mu).name;
+        const float tw = f(font->width(small, t)), asc = f(font->ascent(small));
+        const float x = f((*q)[0]) - 0.5f * tw;
+        const float y = std::max(f((*q)[1]), f(s.car_box[3])) + asc + 6.0f;
+        if (x > f(r.x + 2) && x + tw < f(r.x + r.w - 2) && y + 4 < f(r.y + r.h)) {
+          add_rect(out, x - 4, y - asc - 3, x + tw + 4, y + 5, Rgba{0, 0, 0, 0.5f});
+          add_text(out, small, t, x, y, Rgba{1, 1, 0.85f, 1});
+          taken.push_back({x - 6.0, y - asc - 5.0, x + tw + 6.0, y + 7.0});
+        }
+      }
+    }
     const double hw = 0.5 * road.width;
-    // Distance numbers above the posts.
+    const bool top = opt.camera == "top";
+    // Distance numbers above the posts (beside them, seen from above).
     std::vector<double> marks;
     for (double x = std::ceil(road.x_begin / 10.0) * 10.0; x <= road.x_end; x += 10.0) marks.push_back(x);
     std::sort(marks.begin(), marks.end(), [&](double a, double b) { return std::abs(a - s.eye.x()) < std::abs(b - s.eye.x()); });
     for (double x : marks) {
-      const Vector3d top(x, hw + 0.8, 1.25);
-      if ((top - s.eye).norm() > 90.0) continue;  // far numbers only pile up at the horizon
-      const auto q = project(s, top);
+      const Vector3d at = top ? Vector3d(x, -hw - 0.6, 0.0) : Vector3d(x, hw + 0.8, 1.25);
+      if (!top && (at - s.eye).norm() > 90.0) continue;  // far numbers only pile up at the horizon
+      const auto q = project(s, at);
       if (!q || !inside(*q, 4)) continue;
       const std::string t = fmt("%.0f m", x);
       const double tw = font->width(small, t);
-      if (on_car((*q)[0] - 0.5 * tw, (*q)[1] - font->ascent(small), (*q)[0] + 0.5 * tw, (*q)[1])) continue;
-      add_text(out, small, t, f((*q)[0] - 0.5 * tw), f((*q)[1]), Rgba{1, 1, 1, 1}, true);
+      const double ty = top ? (*q)[1] + font->ascent(small) : (*q)[1];
+      if (top && ty > r.y + r.h - 4) continue;
+      if (on_car((*q)[0] - 0.5 * tw, ty - font->ascent(small), (*q)[0] + 0.5 * tw, ty)) continue;
+      add_text(out, small, t, f((*q)[0] - 0.5 * tw), f(ty), Rgba{1, 1, 1, 1}, true);
     }
     if (road.mu_varies_in_time) return;
     // Zone names and friction, repeated along long zones.
@@ -449,66 +591,156 @@ struct Renderer::Impl {
       const double ya = std::max(z.y_min, -hw), yb = std::min(z.y_max, hw);
       if (!(z.x_end > z.x_begin) || !(yb > ya)) continue;
       const std::string t = std::string("\xCE\xBC ") + fmt("%.2f ", z.mu) + surface_look(z.mu).name;
+      const int fs = top ? small : large;  // seen from above the road is near: small labels
       for (double x = z.x_begin + 2.0; x < z.x_end - 1.0; x += 30.0) {
         const auto q = project(s, Vector3d(x, 0.5 * (ya + yb) + (yb - ya) * 0.25, 0.0));
         if (!q || !inside(*q, 8)) continue;
-        const float tw = f(font->width(large, t));
+        const float tw = f(font->width(fs, t));
         if ((*q)[0] + tw + 8 > r.x + r.w) continue;  // whole label or none
-        if (on_car((*q)[0] - 4, (*q)[1] - font->ascent(large) - 2, (*q)[0] + tw + 4, (*q)[1] + 6)) continue;
-        add_rect(out, f((*q)[0]) - 4, f((*q)[1]) - f(font->ascent(large)) - 2, f((*q)[0]) + tw + 4,
+        if (on_car((*q)[0] - 4, (*q)[1] - font->ascent(fs) - 2, (*q)[0] + tw + 4, (*q)[1] + 6)) continue;
+        add_rect(out, f((*q)[0]) - 4, f((*q)[1]) - f(font->ascent(fs)) - 2, f((*q)[0]) + tw + 4,
                  f((*q)[1]) + 6, Rgba{0, 0, 0, 0.45f});
-        add_text(out, large, t, f((*q)[0]), f((*q)[1]), Rgba{1, 1, 0.85f, 1});
+        add_text(out, fs, t, f((*q)[0]), f((*q)[1]), Rgba{1, 1, 0.85f, 1});
       }
     }
   }
 
-  void hud(std::vector<Vertex2D>& out, const ViewState& s, const VehicleSnapshot& v, std::size_t view_index) const {
+  struct LegendRow {
+    Rgba swatch;
+    std::string text;
+  };
+
+  /// The legend's rows: the surfaces on this road (swatch, name, mu range), then with
+  /// forces the arrows' colours.
+  std::vector<LegendRow> legend_rows() const {
+    static const char* kRange[] = {"\xCE\xBC >= 0.7", "\xCE\xBC 0.4-0.7", "\xCE\xBC 0.15-0.4", "\xCE\xBC < 0.15"};
+    static const double kMuOf[] = {1.0, 0.5, 0.2, 0.05};
+    std::vector<LegendRow> rows;
+    if (!opt.hud) return rows;
+    for (int k : legend_surfaces) {
+      const SurfaceLook l = surface_look(kMuOf[k]);
+      rows.push_back({l.colour, std::string(l.name) + "  " + kRange[k]});
+    }
+    if (opt.forces) {
+      rows.push_back({kForceX, "F_x  (arrows: |F| / F_z)"});
+      rows.push_back({kForceY, "F_y"});
+      rows.push_back({kRing, "ring: \xCE\xBC (grip)"});
+    }
+    return rows;
+  }
+
+  /// Where the legend goes: the bottom left corner of the view, `pad` in from both
+  /// edges (x0, y0, x1, y1 in image pixels; empty without rows).
+  std::array<float, 4> legend_box(const Rect& r, const std::vector<LegendRow>& rows) const {
+    if (rows.empty()) return {0, 0, 0, 0};
+    const float line = f(font->line_height(small)), pad = std::max(3.0f, 0.35f * line), sw = 0.7f * line;
+    float w = 0;
+    for (const auto& row : rows) w = std::max(w, f(font->width(small, row.text)));
+    const float x0 = f(r.x) + pad, y1 = f(r.y + r.h) - pad;
+    return {x0, y1 - 2 * pad - line * static_cast<float>(rows.size()), x0 + 3 * pad + sw + w, y1};
+  }
+
+  /// The legend, bottom left of the view: one small line a row, a square swatch of the
+  /// row's colour (0.7 lines) `pad` in from the box's left edge, then its text.
+  void legend(std::vector<Vertex2D>& out, const Rect& r, std::vector<std::array<double, 4>>& panels) const {
+    const std::vector<LegendRow> rows = legend_rows();
+    if (rows.empty()) return;
+    const auto box = legend_box(r, rows);
+    panels.push_back({box[0], box[1], box[2], box[3]});
+    const float line = f(font->line_height(small)), pad = std::max(3.0f, 0.35f * line), sw = 0.7f * line;
+    add_rect(out, box[0], box[1], box[2], box[3], Rgba{0, 0, 0, 0.5f});
+    float y = box[1] + pad;
+    for (const auto& row : rows) {
+      const float sy = y + 0.5f * (line - sw);
+      add_rect(out, box[0] + pad, sy, box[0] + pad + sw, sy + sw, Rgba{row.swatch[0], row.swatch[1], row.swatch[2], 1});
+      add_text(out, small, row.text, box[0] + 2 * pad + sw, y + f(font->ascent(small)), Rgba{1, 1, 1, 1});
+      y += line;
+    }
+  }
+
+  struct Line {
+    int size;
+    std::string text;
+    Rgba colour;
+  };
+
+  // The HUD's left panel: label, time, speed, position (several runs: the time, then each run).
+  std::vector<Line> left_lines(const Frame& fr, const std::vector<std::size_t>& shown) const {
+    std::vector<Line> left;
+    const VehicleSnapshot& v0 = fr.views[shown.front()];
+    if (shown.size() == 1) {
+      if (!v0.label.empty()) left.push_back({large, v0.label, body_light(shown.front())});
+      left.push_back({small, fmt("t %.2f s", v0.t), Rgba{1, 1, 1, 1}});
+      left.push_back({small, fmt("v %.1f km/h", v0.speed * 3.6), Rgba{1, 1, 1, 1}});
+      left.push_back({small, fmt("x %.1f m", v0.chassis_position[0]), Rgba{1, 1, 1, 1}});
+    } else {
+      left.push_back({small, fmt("t %.2f s", fr.t), Rgba{1, 1, 1, 1}});
+      for (std::size_t i : shown) {
+        const auto& v = fr.views[i];
+        if (!v.label.empty()) left.push_back({large, v.label, body_light(i)});
+        left.push_back({small, fmt("v %.1f km/h", v.speed * 3.6) + fmt("   x %.1f m", v.chassis_position[0]), Rgba{1, 1, 1, 1}});
+      }
+    }
+    return left;
+  }
+
+  /// The HUD; `panels` receives the rectangles it covers (x0, y0, x1, y1 px) for the labels to keep off.
+  void hud(std::vector<Vertex2D>& out, const ViewState& s, const Frame& fr, const std::vector<std::size_t>& shown,
+           std::vector<std::array<double, 4>>& panels) const {
     const Rect& r = s.rect;
     const float line = f(font->line_height(small));
     const float pad = std::max(3.0f, 0.35f * line);
     float y = f(r.y) + pad;
     const float x = f(r.x) + pad;
-    // Left panel: label, time, speed, position.
-    const bool has_label = !v.label.empty();
+    const bool several = shown.size() > 1;
+    // Left panel: label, time, speed, position (several runs: the time, then each run).
     if (!opt.hud) {
-      if (has_label) {
+      float ty = y;
+      for (std::size_t i : shown) {
+        const auto& v = fr.views[i];
+        if (v.label.empty()) continue;
         const float tw = f(font->width(large, v.label));
-        add_rect(out, x, y, x + tw + 2 * pad, y + f(font->line_height(large)) + pad, Rgba{0, 0, 0, 0.5f});
-        add_text(out, large, v.label, x + pad, y + f(font->ascent(large)) + 0.5f * pad, body_light(view_index));
+        add_rect(out, x, ty, x + tw + 2 * pad, ty + f(font->line_height(large)) + pad, Rgba{0, 0, 0, 0.5f});
+        add_text(out, large, v.label, x + pad, ty + f(font->ascent(large)) + 0.5f * pad, body_light(i));
+        ty += f(font->line_height(large)) + pad;
       }
       return;
     }
-    const std::vector<std::string> lines = {fmt("t %.2f s", v.t), fmt("v %.1f km/h", v.speed * 3.6),
-                                            fmt("x %.1f m", v.chassis_position[0])};
-    float w_left = 0;
-    for (const auto& l : lines) w_left = std::max(w_left, f(font->width(small, l)));
-    if (has_label) w_left = std::max(w_left, f(font->width(large, v.label)));
-    const float h_left = (has_label ? f(font->line_height(large)) : 0.0f) + 3 * line + pad;
-    add_rect(out, x, y, x + w_left + 2 * pad, y + h_left + pad, Rgba{0, 0, 0, 0.5f});
-    float ty = y + pad;
-    if (has_label) {
-      add_text(out, large, v.label, x + pad, ty + f(font->ascent(large)), body_light(view_index));
-      ty += f(font->line_height(large));
+    const std::vector<Line> left = left_lines(fr, shown);
+    float w_left = 0, h_left = pad;
+    for (const auto& l : left) {
+      w_left = std::max(w_left, f(font->width(l.size, l.text)));
+      h_left += f(font->line_height(l.size));
     }
-    for (const auto& l : lines) {
-      add_text(out, small, l, x + pad, ty + f(font->ascent(small)), Rgba{1, 1, 1, 1});
-      ty += line;
+    add_rect(out, x, y, x + w_left + 2 * pad, y + h_left + pad, Rgba{0, 0, 0, 0.5f});
+    panels.push_back({x, y, x + w_left + 2 * pad, y + h_left + pad});
+    float ty = y + pad;
+    for (const auto& l : left) {
+      add_text(out, l.size, l.text, x + pad, ty + f(font->ascent(l.size)), l.colour);
+      ty += f(font->line_height(l.size));
     }
 
-    // Right panel: one row per wheel.
-    if (v.wheels.empty()) return;
+    // Right panel: one row per wheel (of each run shown, behind a chip of its colour).
+    std::size_t n_rows = 0;
+    for (std::size_t i : shown) n_rows += fr.views[i].wheels.size();
+    if (n_rows == 0) {
+      legend(out, r, panels);
+      return;
+    }
     static const char* kNames4[] = {"FL", "FR", "RL", "RR"};
     const float em = f(font->width(small, "M"));
-    const float c_name = 0, c_bar = c_name + 2.3f * em, bar_w = 7.5f * em, c_slip = c_bar + bar_w + 0.6f * em;
+    const float chip = several ? 0.9f * em : 0.0f;
+    const float c_name = chip, c_bar = c_name + 2.3f * em, bar_w = 7.5f * em, c_slip = c_bar + bar_w + 0.6f * em;
     const float c_mu = c_slip + f(font->width(small, "-0.00")) + 1.0f * em;
     const float c_est = c_mu + f(font->width(small, "\xCE\xBC 0.00")) + 0.9f * em;
     const float c_tb = c_est + f(font->width(small, "est 0.00")) + 0.9f * em;
     const float c_lamp = c_tb + f(font->width(small, "0000 Nm")) + 0.8f * em;
     const float lamp_w = f(font->width(small, "ABS")) + 0.6f * em;
     const float panel_w = c_lamp + 2 * lamp_w + 0.4f * em + 2 * pad;
-    const float rows = static_cast<float>(v.wheels.size()) + 1.0f;
+    const float rows = static_cast<float>(n_rows) + 1.0f;
     const float px = std::max(f(r.x + r.w) - pad - panel_w, x + w_left + 3 * pad);
     add_rect(out, px, y, px + panel_w, y + rows * line + 2 * pad, Rgba{0, 0, 0, 0.5f});
+    panels.push_back({px, y, px + panel_w, y + rows * line + 2 * pad});
     const Rgba grey{0.75f, 0.75f, 0.75f, 1}, white{1, 1, 1, 1};
     float ry = y + pad + f(font->ascent(small));
     const float x0 = px + pad;
@@ -516,37 +748,45 @@ struct Renderer::Impl {
     add_text(out, small, "road", x0 + c_mu, ry, grey);
     add_text(out, small, "brake", x0 + c_tb, ry, grey);
     ry += line;
-    for (std::size_t i = 0; i < v.wheels.size(); ++i, ry += line) {
-      const auto& w = v.wheels[i];
-      const std::string name = v.wheels.size() == 4 ? kNames4[i] : (v.wheels.size() == 1 ? "W" : fmt("%.0f", double(i + 1)));
-      add_text(out, small, name, x0 + c_name, ry, white);
-      // Slip bar: |slip| on 0..1, red above the skid threshold, blue for traction slip.
-      const float bt = ry - 0.72f * f(font->ascent(small)), bb = ry + 0.05f * line;
-      add_rect(out, x0 + c_bar, bt, x0 + c_bar + bar_w, bb, Rgba{0.22f, 0.22f, 0.22f, 0.9f});
-      const double a = std::min(std::abs(w.slip), 1.0);
-      const Rgba fill = w.slip < 0 ? Rgba{0.25f, 0.55f, 1.0f, 1}
-                        : std::abs(w.slip) > opt.skid_slip_threshold ? Rgba{0.95f, 0.18f, 0.12f, 1}
-                                                                      : Rgba{0.25f, 0.85f, 0.3f, 1};
-      add_rect(out, x0 + c_bar, bt, x0 + c_bar + f(a) * bar_w, bb, fill);
-      if (w.slip_ref != 0.0) {
-        const float rx = x0 + c_bar + f(std::min(std::abs(w.slip_ref), 1.0)) * bar_w;
-        add_rect(out, rx - 1, bt - 2, rx + 1, bb + 2, white);
+    for (std::size_t vi : shown) {
+      const auto& v = fr.views[vi];
+      for (std::size_t i = 0; i < v.wheels.size(); ++i, ry += line) {
+        const auto& w = v.wheels[i];
+        const std::string name = v.wheels.size() == 4 ? kNames4[i] : (v.wheels.size() == 1 ? "W" : fmt("%.0f", double(i + 1)));
+        const float bt = ry - 0.72f * f(font->ascent(small)), bb = ry + 0.05f * line;
+        if (several) add_rect(out, x0, bt, x0 + 0.6f * em, bb, body_light(vi));
+        add_text(out, small, name, x0 + c_name, ry, white);
+        // Slip bar: |slip| on 0..1, red above the skid threshold, blue for traction slip.
+        add_rect(out, x0 + c_bar, bt, x0 + c_bar + bar_w, bb, Rgba{0.22f, 0.22f, 0.22f, 0.9f});
+        const double a = std::min(std::abs(w.slip), 1.0);
+        const Rgba fill = w.slip < 0 ? Rgba{0.25f, 0.55f, 1.0f, 1}
+                          : std::abs(w.slip) > opt.skid_slip_threshold ? Rgba{0.95f, 0.18f, 0.12f, 1}
+                                                                        : Rgba{0.25f, 0.85f, 0.3f, 1};
+        add_rect(out, x0 + c_bar, bt, x0 + c_bar + f(a) * bar_w, bb, fill);
+        if (w.slip_ref != 0.0) {
+          const float rx = x0 + c_bar + f(std::min(std::abs(w.slip_ref), 1.0)) * bar_w;
+          add_rect(out, rx - 1, bt - 2, rx + 1, bb + 2, white);
+        }
+        add_text(out, small, fmt("%.2f", w.slip), x0 + c_slip, ry, white);
+        // The road under this wheel: a swatch of its surface's colour, then mu.
+        const Rgba sc = surface_look(w.mu).colour;
+        add_rect(out, x0 + c_mu - 0.85f * em, bt, x0 + c_mu - 0.2f * em, bb, Rgba{sc[0], sc[1], sc[2], 1});
+        add_text(out, small, std::string("\xCE\xBC ") + fmt("%.2f", w.mu), x0 + c_mu, ry, white);
+        if (w.mu_est > 0.0) add_text(out, small, fmt("est %.2f", w.mu_est), x0 + c_est, ry, Rgba{1.0f, 0.9f, 0.5f, 1});
+        add_text(out, small, fmt("%.0f Nm", w.brake_torque), x0 + c_tb, ry, white);
+        const auto lamp = [&](float lx, const char* t, bool on, const Rgba& on_col) {
+          add_rect(out, lx, bt - 1, lx + lamp_w, bb + 1, on ? on_col : Rgba{0.2f, 0.2f, 0.2f, 0.9f});
+          font->add_text(out, small, t, lx + 0.3f * em, ry, on ? Rgba{0, 0, 0, 1} : Rgba{0.5f, 0.5f, 0.5f, 1});
+        };
+        lamp(x0 + c_lamp, "ABS", w.abs_active, Rgba{1.0f, 0.62f, 0.0f, 1});
+        lamp(x0 + c_lamp + lamp_w + 0.4f * em, "TCS", w.tcs_active, Rgba{0.3f, 0.9f, 0.35f, 1});
       }
-      add_text(out, small, fmt("%.2f", w.slip), x0 + c_slip, ry, white);
-      add_text(out, small, std::string("\xCE\xBC ") + fmt("%.2f", w.mu), x0 + c_mu, ry, white);
-      if (w.mu_est > 0.0) add_text(out, small, fmt("est %.2f", w.mu_est), x0 + c_est, ry, Rgba{1.0f, 0.9f, 0.5f, 1});
-      add_text(out, small, fmt("%.0f Nm", w.brake_torque), x0 + c_tb, ry, white);
-      const auto lamp = [&](float lx, const char* t, bool on, const Rgba& on_col) {
-        add_rect(out, lx, bt - 1, lx + lamp_w, bb + 1, on ? on_col : Rgba{0.2f, 0.2f, 0.2f, 0.9f});
-        font->add_text(out, small, t, lx + 0.3f * em, ry, on ? Rgba{0, 0, 0, 1} : Rgba{0.5f, 0.5f, 0.5f, 1});
-      };
-      lamp(x0 + c_lamp, "ABS", w.abs_active, Rgba{1.0f, 0.62f, 0.0f, 1});
-      lamp(x0 + c_lamp + lamp_w + 0.4f * em, "TCS", w.tcs_active, Rgba{0.3f, 0.9f, 0.35f, 1});
     }
+    legend(out, r, panels);
   }
 
-  static Rgba body_light(std::size_t view) {
-    Rgba c = body_colour(view);
+  static Rgba body_light(std::size_t run) {
+    Rgba c = body_colour(run);
     for (int i = 0; i < 3; ++i) c[static_cast<std::size_t>(i)] = 0.45f + 0.55f * c[static_cast<std::size_t>(i)];
     return c;
   }
@@ -572,8 +812,12 @@ struct Renderer::Impl {
     overlay_mesh.draw(v);
   }
 
-  void render_view(ViewState& s, const Frame& fr, std::size_t vi) {
-    const VehicleSnapshot& v = fr.views[vi];
+  // One view: runs `shown` (the first is the view's own car, drawn solid; in the ghost
+  // layout the others are drawn translucent with solid wheels, in the split layout
+  // only the own run's marks are on its road and the others are outlines on the road).
+  void render_view(ViewState& s, const Frame& fr, const std::vector<std::size_t>& shown) {
+    const std::size_t own = shown.front();
+    const VehicleSnapshot& v = fr.views[own];
     const Rect& r = s.rect;
     glViewport(r.x, opt.height - r.y - r.h, r.w, r.h);
     glScissor(r.x, opt.height - r.y - r.h, r.w, r.h);
@@ -581,17 +825,18 @@ struct Renderer::Impl {
     glClearStencil(0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
-    const Camera cam = camera_for(s, v);
+    const Camera cam = camera_for(fr, shown, r);
     s.view_proj = perspective(cam.fovy_deg * std::numbers::pi / 180.0, double(r.w) / double(r.h), 0.3, 700.0) *
                   look_at(cam.eye, cam.target, cam.up);
     s.rendered = true;
     s.eye = cam.eye;
     s.car_box = {1e9, 1e9, -1e9, -1e9};
-    {
-      const Isometry3d T = Eigen::Translation3d(vec(v.chassis_position)) * quat(v.chassis_orientation);
-      const Vector3d h(0.5 * v.chassis_size[0], 0.5 * v.chassis_size[1], 0.5 * v.chassis_size[2]);
+    for (std::size_t i : shown) {
+      Isometry3d T;
+      const detail::BodyShape b = body_shape(fr.views[i], T);
       for (int k = 0; k < 8; ++k) {
-        const Vector3d c(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z());
+        const Vector3d c(k & 1 ? 0.5 * b.length : -0.5 * b.length, k & 2 ? 0.5 * b.width : -0.5 * b.width,
+                         k & 4 ? b.top : std::min(b.bottom, b.ground));
         if (const auto q = project(s, T * c)) {
           s.car_box = {std::min(s.car_box[0], (*q)[0]), std::min(s.car_box[1], (*q)[1]),
                        std::max(s.car_box[2], (*q)[0]), std::max(s.car_box[3], (*q)[1])};
@@ -628,25 +873,83 @@ struct Renderer::Impl {
     glUniform4f(u_color, 1, 1, 1, 1);
     if (!road.mu_varies_in_time) ground.draw(grass_n + road_n, zones_n);
     ground.draw(grass_n + road_n + zones_n, marks_n);
-    if (s.skid_dirty) {
-      s.skid_mesh->upload(s.skid, true);
-      s.skid_dirty = false;
+    // The paths of every run (top view): where each went, at a glance; under the skid marks.
+    if (opt.camera == "top") {
+      for (std::size_t i = 0; i < fr.views.size() && i < runs.size(); ++i) {
+        RunState& rs = runs[i];
+        if (rs.trace_dirty) {
+          rs.trace_mesh->upload(rs.trace, true);
+          rs.trace_dirty = false;
+        }
+        if (!rs.trace.empty()) rs.trace_mesh->draw();
+      }
     }
-    if (!s.skid.empty()) s.skid_mesh->draw();
 
-    // The vehicle, built in world coordinates; ghosts of the other runs (compare) after it.
+    // Skid marks: blended by their darkness, each pixel once (stencil bit 7; the
+    // shadow below uses the low bits), so joints and crossings do not darken twice.
+    const std::vector<std::size_t> marked = ghost_layout() ? shown : std::vector<std::size_t>{own};
+    bool stencil_used = false;
+    for (std::size_t i : marked) {
+      RunState& rs = runs[i];
+      if (rs.skid_dirty) {
+        rs.skid_mesh->upload(rs.skid, true);
+        rs.skid_dirty = false;
+      }
+      if (rs.skid.empty()) continue;
+      if (!stencil_used) {
+        glEnable(GL_STENCIL_TEST);
+        glStencilFunc(GL_NOTEQUAL, 0x80, 0x80);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        stencil_used = true;
+      }
+      rs.skid_mesh->draw();
+    }
+    if (stencil_used) {
+      glDisable(GL_STENCIL_TEST);
+      glDisable(GL_BLEND);
+    }
+    // Where the other runs are (split layout): their bodies' outlines on the road, in
+    // their colours, translucent (a body would hide the own car's wheel).
+    if (shown.size() == 1 && fr.views.size() > 1) {
+      scratch.clear();
+      for (std::size_t j = 0; j < fr.views.size(); ++j) {
+        if (j == own) continue;
+        Isometry3d T;
+        const detail::BodyShape b = body_shape(fr.views[j], T);
+        std::array<Eigen::Vector2d, 4> c;
+        for (int k = 0; k < 4; ++k) {
+          const Vector3d p = T * Vector3d((k == 1 || k == 2 ? 0.5 : -0.5) * b.length, (k >= 2 ? 0.5 : -0.5) * b.width, 0);
+          c[static_cast<std::size_t>(k)] = Eigen::Vector2d(p.x(), p.y());
+        }
+        Rgba g = body_colour(j);
+        g[3] = 0.55f;
+        detail::add_ground_quad(scratch, c, g);
+      }
+      s.footprint_mesh->upload(scratch, true);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      s.footprint_mesh->draw();
+      glDisable(GL_BLEND);
+    }
+
+    // The vehicles, built in world coordinates: the own car, the others' wheels (ghost
+    // layout), then the force arrows, then the others' translucent bodies (ghost layout).
     scratch.clear();
-    add_body(scratch, v, body_colour(vi), false);
+    add_vehicle_body(scratch, v, body_colour(own), false);
     const auto body_n = static_cast<GLsizei>(scratch.size());
-    add_wheel_proxies(scratch, v);
+    for (std::size_t i : shown) add_wheel_proxies(scratch, fr.views[i]);
     const auto caster_n = static_cast<GLsizei>(scratch.size());
-    add_wheels(scratch, v);
+    for (std::size_t i : shown) add_wheels(scratch, fr.views[i]);
     const auto opaque_end = static_cast<GLsizei>(scratch.size());
-    for (std::size_t j = 0; j < fr.views.size(); ++j) {
-      if (j == vi) continue;
-      Rgba g = body_colour(j);
-      g[3] = 0.3f;
-      add_body(scratch, fr.views[j], g, true);
+    if (opt.forces)
+      for (std::size_t i : shown) add_forces(scratch, fr.views[i]);
+    const auto forces_end = static_cast<GLsizei>(scratch.size());
+    for (std::size_t j = 1; j < shown.size(); ++j) {
+      Rgba g = body_colour(shown[j]);
+      g[3] = 0.45f;
+      add_vehicle_body(scratch, fr.views[shown[j]], g, true);
     }
     s.dynamic_mesh->upload(scratch, true);
 
@@ -658,7 +961,7 @@ struct Renderer::Impl {
       S(1, 2) = -f(light.y() / light.z());
       S(2, 2) = 0;
       glEnable(GL_STENCIL_TEST);
-      glStencilFunc(GL_EQUAL, 0, 0xFF);
+      glStencilFunc(GL_EQUAL, 0, 0x7F);
       glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
       glEnable(GL_BLEND);
       glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -680,19 +983,41 @@ struct Renderer::Impl {
     posts.draw();
     s.dynamic_mesh->draw(0, body_n);
     s.dynamic_mesh->draw(caster_n, opaque_end - caster_n);
-    if (s.dynamic_mesh->size() > opaque_end) {
-      glEnable(GL_BLEND);
+    if (s.dynamic_mesh->size() > forces_end) {
+      // Translucent bodies: depth first, then colour where that depth is, so that each
+      // pixel blends the nearest face only (no darker bands where a body's own faces
+      // overlap). Pushed back a little so that where a body coincides with the own
+      // car's panels (both runs at the start) the own car wins, without stripes.
+      const GLsizei n = s.dynamic_mesh->size() - forces_end;
+      glEnable(GL_POLYGON_OFFSET_FILL);
+      glPolygonOffset(2.0f, 64.0f);
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      s.dynamic_mesh->draw(forces_end, n);
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       glDepthMask(GL_FALSE);
-      s.dynamic_mesh->draw(opaque_end, s.dynamic_mesh->size() - opaque_end);
-      glDepthMask(GL_TRUE);
+      glDepthFunc(GL_EQUAL);
+      glEnable(GL_BLEND);
+      s.dynamic_mesh->draw(forces_end, n);
       glDisable(GL_BLEND);
+      glDepthFunc(GL_LESS);
+      glDepthMask(GL_TRUE);
+      glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+    if (forces_end > opaque_end) {
+      // In front of everything (a depth range of their own) but depth-tested among themselves.
+      glDepthRange(0.0, 0.02);
+      s.dynamic_mesh->draw(opaque_end, forces_end - opaque_end);
+      glDepthRange(0.0, 1.0);
     }
     glDisable(GL_DEPTH_TEST);
 
     // Labels in the world, then the HUD.
+    hud_scratch.clear();
+    std::vector<std::array<double, 4>> panels;
+    hud(hud_scratch, s, fr, shown, panels);
     scratch2d.clear();
-    world_labels(scratch2d, s);
-    hud(scratch2d, s, v, vi);
+    world_labels(scratch2d, s, fr, shown, panels);
+    scratch2d.insert(scratch2d.end(), hud_scratch.begin(), hud_scratch.end());
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     draw_overlay(r, scratch2d);
@@ -703,15 +1028,22 @@ struct Renderer::Impl {
   void advance(const Frame& fr) {
     if (fr.t < last_t) reset();
     last_t = fr.t;
-    if (views.size() < fr.views.size()) views.resize(fr.views.size());
+    if (runs.size() < fr.views.size()) runs.resize(fr.views.size());
+    const bool tinted = ghost_layout() && fr.views.size() > 1;
     for (std::size_t i = 0; i < fr.views.size(); ++i) {
-      ViewState& s = views[i];
+      RunState& s = runs[i];
       const VehicleSnapshot& v = fr.views[i];
       if (!s.anchored) {
         s.anchor = vec(v.chassis_position);
         s.anchored = true;
       }
-      update_skid(s, v);
+      // In one view, each run's marks carry a trace of its colour.
+      Rgba tint = kSkid;
+      if (tinted)
+        for (int c = 0; c < 3; ++c)
+          tint[static_cast<std::size_t>(c)] = 0.03f + 0.32f * body_colour(i)[static_cast<std::size_t>(c)];
+      update_skid(s, v, tint);
+      update_trace(s, v, body_light(i));
     }
   }
 
@@ -722,10 +1054,10 @@ struct Renderer::Impl {
     out.rgba.resize(static_cast<std::size_t>(opt.width) * static_cast<std::size_t>(opt.height) * 4);
     ctx.make_current(out.rgba.data(), opt.width, opt.height);
     glEnable(GL_SCISSOR_TEST);
-    const std::size_t n = std::max<std::size_t>(fr.views.size(), 1);
+    // Split: one view per run, stacked for a landscape image (each keeps a wide view of
+    // the road), side by side for a portrait one, a 2 px gap between. Ghost: one view.
+    const std::size_t n = ghost_layout() ? 1 : std::max<std::size_t>(fr.views.size(), 1);
     if (views.size() < n) views.resize(n);
-    // Two runs: stacked for a landscape image (each keeps a wide view of the road),
-    // side by side for a portrait one. A 2 px gap separates them.
     const bool stack = opt.width >= opt.height;
     const int gap = n > 1 ? 2 : 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -749,17 +1081,26 @@ struct Renderer::Impl {
       glFinish();
       return;
     }
-    for (std::size_t i = 0; i < fr.views.size(); ++i) render_view(views[i], fr, i);
+    if (ghost_layout()) {
+      std::vector<std::size_t> all(fr.views.size());
+      for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+      render_view(views[0], fr, all);
+    } else {
+      for (std::size_t i = 0; i < fr.views.size(); ++i) render_view(views[i], fr, {i});
+    }
     glDisable(GL_SCISSOR_TEST);
     glFinish();
   }
 
   void reset() {
-    for (auto& s : views) {
+    for (auto& s : runs) {
       s.anchored = false;
       s.tracks.clear();
       s.skid.clear();
       s.skid_dirty = true;
+      s.have_path = false;
+      s.trace.clear();
+      s.trace_dirty = true;
     }
     last_t = -1e300;
   }

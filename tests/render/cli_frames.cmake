@@ -1,6 +1,7 @@
 # The command line's frames path, end to end: `run --frames` and `compare --frames`
 # write floor(duration x fps) + 1 PNGs of the requested size, `--video` an mp4 whose
-# frame count and size ffprobe reads (skipped without ffmpeg/ffprobe), a bad render:
+# frame count and size ffprobe reads (skipped without ffmpeg/ffprobe), the ghost layout
+# with forces and a skid threshold writes its frames, a bad render:
 # key exits 2 with a --set message and writes nothing, and the frames after both
 # runs of a comparison have stopped are held (nothing moves any more).
 # Run as: cmake -DTL=... -DSRC=... -DWORK=... -P cli_frames.cmake
@@ -64,6 +65,12 @@ expect_frames(run_frames "${WORK}/run/frames" ${N_SHORT} 320x180)
 tl_run(compare_frames 0 compare "${PAPER}" --out "${WORK}/compare" --frames "${WORK}/compare/frames" --quiet --no-plots ${SHORT})
 expect_frames(compare_frames "${WORK}/compare/frames" ${N_SHORT} 320x180)
 
+# The keys of issue 14: both runs in one view, force arrows, another skid threshold.
+tl_run(compare_ghost 0 compare "${PAPER}" --out "${WORK}/ghost" --frames "${WORK}/ghost/frames" --quiet --no-plots
+       --set sim.duration=0.5 --set "expect={}"
+       --set "render={fps: 20, width: 320, height: 180, layout: ghost, forces: true, skid_threshold: 0.5, camera: top}")
+expect_frames(compare_ghost "${WORK}/ghost/frames" ${N_SHORT} 320x180)
+
 # --video: ffprobe reads the frame count and the size.
 find_program(FFMPEG ffmpeg)
 find_program(FFPROBE ffprobe)
@@ -88,7 +95,11 @@ tl_run(bad_key 2 compare "${PAPER}" --out "${WORK}/bad2" --frames "${WORK}/bad2/
 if(NOT out MATCHES "--set render=\\{fsp: 20\\}:.*unknown key 'fsp'")
   message(SEND_ERROR "bad_key: the message does not name the --set and the key: ${out}")
 endif()
-foreach(d bad bad2)
+tl_run(bad_layout 2 compare "${PAPER}" --out "${WORK}/bad3" --frames "${WORK}/bad3/frames" --set "render={layout: mosaic}")
+if(NOT out MATCHES "--set render=\\{layout: mosaic\\}:.*layout")
+  message(SEND_ERROR "bad_layout: the message does not name the --set and the key: ${out}")
+endif()
+foreach(d bad bad2 bad3)
   if(EXISTS "${WORK}/${d}")
     message(SEND_ERROR "${d}: bad input must write nothing, but ${WORK}/${d} exists")
   endif()

@@ -290,7 +290,10 @@ TEST(RenderPixels, MarkedSpokeTurnsWhileRollingAndHoldsWhileLocked) {
   EXPECT_NEAR(angle_diff(*l1, *l0), 0.0, 0.06);
 }
 
-TEST(RenderPixels, SkidMarkAppearsOnlyWhereTheWheelSlid) {
+// The mark is laid, frame by frame, from where the wheel was to where it is whenever its
+// slip is over the threshold: against a run whose slip stays below it (same frames, same
+// car, same trace), the image differs exactly inside that strip of road.
+TEST(RenderPixels, SkidMarkAppearsWhereAndOnlyWhereTheSlipPassedTheThreshold) {
   const double y = -1.5;  // off the painted centre line
   auto run = [&](double slip_second_half, Renderer& r) {
     Image img;
@@ -301,23 +304,69 @@ TEST(RenderPixels, SkidMarkAppearsOnlyWhereTheWheelSlid) {
     return img;
   };
   auto brightness = [](Rgb c) { return c.r + c.g + c.b; };
-  Renderer sliding(small_options("top"), RoadDescription{});
+  RenderOptions o = small_options("top");
+  o.width = 640;
+  o.height = 360;
+  Renderer sliding(o, RoadDescription{});
   const Image s = run(0.8, sliding);
   dump(s, "skid");
-  Renderer rolling(small_options("top"), RoadDescription{});
-  const Image n = run(0.2, rolling);  // below the 0.3 threshold
-  for (double x : {6.0, 7.0, 8.0}) {
-    const auto p = pixel(sliding, 0, {x, y, 0.0});
-    EXPECT_LT(brightness(px(s, p[0], p[1])), 60) << "skid mark at x=" << x;
-    EXPECT_GT(brightness(px(n, p[0], p[1])), 120) << "no skid mark below the threshold at x=" << x;
+  Renderer rolling(o, RoadDescription{});
+  const Image n = run(0.2, rolling);  // below the 0.3 threshold: no mark at all
+  // Slip passes 0.3 in frame 10 (x = 5.0): the mark runs from x = 4.5 (the frame before)
+  // to the last frame's 9.5, 0.84 wheel widths wide, joints overlapping by 2 cm.
+  const auto a = pixel(sliding, 0, {4.5 - 0.02, y - 0.084, 0.0}, 640, 360);
+  const auto b = pixel(sliding, 0, {9.5 + 0.02, y + 0.084, 0.0}, 640, 360);
+  const int x0 = std::min(a[0], b[0]) - 1, x1 = std::max(a[0], b[0]) + 1;
+  const int y0 = std::min(a[1], b[1]) - 1, y1 = std::max(a[1], b[1]) + 1;
+  int inside = 0, outside = 0;
+  for (int py = 0; py < s.height; ++py)
+    for (int px_ = 0; px_ < s.width; ++px_) {
+      const Rgb p = px(s, px_, py), q = px(n, px_, py);
+      if (p.r == q.r && p.g == q.g && p.b == q.b) continue;
+      (px_ >= x0 && px_ <= x1 && py >= y0 && py <= y1 ? inside : outside) += 1;
+    }
+  EXPECT_EQ(outside, 0) << "pixels changed outside the strip where the slip was over the threshold";
+  EXPECT_GT(inside, x1 - x0) << "the strip " << x0 << ".." << x1 << " x " << y0 << ".." << y1;
+  for (double x : {5.5, 6.5, 7.5}) {  // on the mark, clear of the car: darker than the same road unmarked
+    const auto p = pixel(sliding, 0, {x, y, 0.0}, 640, 360);
+    EXPECT_LT(brightness(px(s, p[0], p[1])), 0.6 * brightness(px(n, p[0], p[1]))) << "skid mark at x=" << x;
   }
-  const auto before = pixel(sliding, 0, {2.5, y, 0.0});  // rolled over, not slid
-  EXPECT_GT(brightness(px(s, before[0], before[1])), 120);
+  const auto before = pixel(sliding, 0, {3.0, y, 0.0}, 640, 360);  // rolled over, not slid
+  EXPECT_EQ(brightness(px(s, before[0], before[1])), brightness(px(n, before[0], before[1])));
   // A new run (time going back) clears the marks.
   sliding.render(frame_of(0.0, {quarter_car(0.0, 0.0, 0.0, y)}));
   const Image fresh = sliding.render(frame_of(0.05, {quarter_car(0.5, 0.0, 0.0, y)}));
-  const auto p = pixel(sliding, 0, {7.0, y, 0.0});
-  EXPECT_GT(brightness(px(fresh, p[0], p[1])), 120);
+  rolling.render(frame_of(0.0, {quarter_car(0.0, 0.0, 0.0, y)}));
+  const Image fresh_ref = rolling.render(frame_of(0.05, {quarter_car(0.5, 0.0, 0.0, y)}));
+  const auto p = pixel(sliding, 0, {7.0, y, 0.0}, 640, 360);
+  EXPECT_EQ(brightness(px(fresh, p[0], p[1])), brightness(px(fresh_ref, p[0], p[1])));
+}
+
+// Darker with more slip; a car's wheel that slides sideways (slip angle) marks the road too.
+TEST(RenderPixels, SkidMarksDarkenWithSlipAndCountTheSlipAngle) {
+  const double y = -1.5;
+  auto mark_brightness = [&](double slip, double slip_angle) {
+    RenderOptions o = small_options("top");
+    o.width = 640;
+    o.height = 360;
+    Renderer r(o, RoadDescription{});
+    Image img;
+    for (int k = 0; k < 16; ++k) {
+      VehicleSnapshot v = quarter_car(0.5 * k, 0.0, slip, y);
+      v.wheels[0].slip_angle = slip_angle;
+      r.render(frame_of(0.05 * k, {v}), img);
+    }
+    const auto p = pixel(r, 0, {4.0, y, 0.0}, 640, 360);
+    const Rgb c = px(img, p[0], p[1]);
+    return c.r + c.g + c.b;
+  };
+  const int road = mark_brightness(0.0, 0.0);
+  const int light = mark_brightness(0.45, 0.0), locked = mark_brightness(1.0, 0.0);
+  EXPECT_LT(light, road - 20) << "slip 0.45 over the 0.3 threshold marks the road";
+  EXPECT_LT(locked, light - 20) << "a locked wheel's mark is darker than one at slip 0.45";
+  EXPECT_LT(mark_brightness(0.0, 0.5), road - 20) << "tan(0.5 rad) = 0.55 > 0.3: sliding sideways marks";
+  EXPECT_EQ(mark_brightness(0.0, 0.2), road) << "tan(0.2 rad) = 0.20 < 0.3: no mark";
+  EXPECT_EQ(mark_brightness(0.25, 0.0), road) << "slip 0.25 < 0.3: no mark";
 }
 
 TEST(RenderPixels, TwoViewsCarryBothLabels) {
@@ -350,6 +399,268 @@ TEST(RenderPixels, TwoViewsCarryBothLabels) {
     EXPECT_TRUE(is_red_body(px(labelled, c0[0], c0[1])));
     const Rgb blue = px(labelled, c1[0], c1[1]);
     EXPECT_GT(blue.b, blue.r + 40);
+  }
+}
+
+// The rim pattern of a locked wheel (omega 0) stays put from frame to frame while the
+// car drives on; a rolling wheel's turns, and is blurred by the angle it turns in one
+// frame's exposure: a comet of the marked spoke, the other spokes smeared to grey.
+TEST(RenderPixels, LockedWheelsRimHoldsStillARollingOneTurnsBlurred) {
+  RenderOptions o = small_options("side");
+  o.width = 640;
+  o.height = 360;
+  Renderer r(o, RoadDescription{});
+  struct Disc {
+    Image img;
+    std::array<int, 2> c;
+    int radius;
+  };
+  auto shot = [&](double x, double spin, double omega) {
+    VehicleSnapshot v = quarter_car(x, spin);
+    v.wheels[0].omega = omega;
+    Disc d;
+    d.img = r.render(frame_of(0, {v}));
+    d.c = pixel(r, 0, {x, -0.1, 0.3}, 640, 360);
+    const auto edge = pixel(r, 0, {x, -0.1, 0.6}, 640, 360);
+    d.radius = std::abs(edge[1] - d.c[1]);
+    return d;
+  };
+  auto changed = [](const Disc& a, const Disc& b) {  // pixels within 0.85 radii that differ
+    int n = 0, total = 0;
+    const int rr = static_cast<int>(0.85 * a.radius);
+    for (int dy = -rr; dy <= rr; ++dy)
+      for (int dx = -rr; dx <= rr; ++dx) {
+        if (dx * dx + dy * dy > rr * rr) continue;
+        ++total;
+        const Rgb p = px(a.img, a.c[0] + dx, a.c[1] + dy), q = px(b.img, b.c[0] + dx, b.c[1] + dy);
+        if (std::abs(p.r - q.r) + std::abs(p.g - q.g) + std::abs(p.b - q.b) > 6) ++n;
+      }
+    return std::pair<int, int>{n, total};
+  };
+  // Locked: the car moves 1.5 m between frames (the side camera follows it), spin stays.
+  const Disc l0 = shot(5.0, 0.7, 0.0), l1 = shot(6.5, 0.7, 0.0);
+  dump(l0.img, "wheel_locked");
+  ASSERT_GT(l0.radius, 20);
+  EXPECT_EQ(l0.c, l1.c);
+  EXPECT_EQ(changed(l0, l1).first, 0) << "a locked wheel's rim pattern moved";
+  // Rolling at 60 rad/s, 30 frames/s: it turns 2 rad a frame.
+  const Disc r0 = shot(5.0, 0.7, 60.0), r1 = shot(6.5, 2.7, 60.0);
+  dump(r0.img, "wheel_rolling");
+  const auto [n, total] = changed(r0, r1);
+  EXPECT_GT(n, total / 5) << "a rolling wheel's rim pattern should change from frame to frame";
+  // The marked spoke: crisp (a narrow spread of angles) when locked; a comet over about
+  // the swept 2 rad when rolling, its bright head at the spin angle, its tail behind.
+  auto spread = [](const Disc& d) {
+    std::vector<double> a;
+    for (int dy = -d.radius; dy <= d.radius; ++dy)
+      for (int dx = -d.radius; dx <= d.radius; ++dx) {
+        if (dx * dx + dy * dy < 0.3 * 0.3 * d.radius * d.radius || dx * dx + dy * dy > d.radius * d.radius) continue;
+        if (is_marked_spoke(px(d.img, d.c[0] + dx, d.c[1] + dy))) a.push_back(std::atan2(dx, -dy));
+      }
+    double lo = 1e9, hi = -1e9;
+    for (double v : a) {
+      const double u = angle_diff(v, 0.7);  // relative to the spin angle (image angle: clockwise from up)
+      lo = std::min(lo, u);
+      hi = std::max(hi, u);
+    }
+    return std::array<double, 3>{lo, hi, static_cast<double>(a.size())};
+  };
+  const auto sl = spread(l0), sr = spread(r0);
+  ASSERT_GT(sl[2], 10);
+  ASSERT_GT(sr[2], 10);
+  EXPECT_LT(sl[1] - sl[0], 0.6) << "locked: one crisp spoke";
+  EXPECT_GT(sr[1] - sr[0], 0.75) << "rolling: a comet";
+  EXPECT_NEAR(sr[1], 0.0, 0.25) << "the comet's head is where the spoke is now";
+  EXPECT_LT(sr[0], -0.6) << "its tail lies behind, where the spoke was earlier in the frame";
+  // The other spokes: dark bars on the silver rim when locked, smeared to an even grey when rolling.
+  auto dark_on_rim = [](const Disc& d) {
+    int k = 0;
+    for (int dy = -d.radius; dy <= d.radius; ++dy)
+      for (int dx = -d.radius; dx <= d.radius; ++dx) {
+        const int q = dx * dx + dy * dy;
+        if (q < 0.25 * 0.25 * d.radius * d.radius || q > 0.55 * 0.55 * d.radius * d.radius) continue;
+        const Rgb c = px(d.img, d.c[0] + dx, d.c[1] + dy);
+        if (c.r + c.g + c.b < 200) ++k;
+      }
+    return k;
+  };
+  EXPECT_GT(dark_on_rim(l0), 30);
+  EXPECT_EQ(dark_on_rim(r0), 0);
+}
+
+// F_x along the wheel's heading and F_y across it, from the contact patch, 3 wheel radii
+// long per unit of |F| / F_z, drawn over the car (render.forces); none without the option.
+TEST(RenderPixels, ForceArrowsPointAlongFxAndFyScaledToFz) {
+  auto is_fx = [](Rgb c) { return c.r > 200 && c.g > 150 && c.g < 225 && c.b < 90; };
+  auto is_fy = [](Rgb c) { return c.b > 200 && c.g > 170 && c.r < 110; };
+  auto near = [&](const Image& img, std::array<int, 2> p, auto&& pred) {
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx)
+        if (pred(px(img, p[0] + dx, p[1] + dy))) return true;
+    return false;
+  };
+  VehicleSnapshot v = quarter_car(10.0);
+  v.wheels[0].fz = 4000;
+  v.wheels[0].fx = -0.6 * 4000;  // braking: the force on the wheel points back
+  v.wheels[0].fy = 0.4 * 4000;   // to the left (+y, up in the top view)
+  v.wheels[0].mu = 0.9;
+  for (bool on : {true, false}) {
+    RenderOptions o = small_options("top");
+    o.width = 1280;
+    o.height = 720;
+    o.forces = on;
+    Renderer r(o, RoadDescription{});
+    const Image img = r.render(frame_of(0, {v}));
+    if (on) dump(img, "forces");
+    const double S = 3 * 0.3, z = 0.05;  // 3 radii per 1; arrow height above the road
+    auto at = [&](double dx, double dy) { return pixel(r, 0, {10.0 + dx, dy, z}, 1280, 720); };
+    EXPECT_EQ(near(img, at(-0.5 * 0.6 * S, 0), is_fx), on) << "F_x arrow half way along, forces=" << on;
+    EXPECT_FALSE(near(img, at(0.5 * 0.6 * S, 0), is_fx)) << "nothing ahead: F_x points back";
+    EXPECT_FALSE(near(img, at(-0.6 * S - 0.12, 0), is_fx)) << "the arrow ends at 0.6 x 3 radii";
+    EXPECT_EQ(near(img, at(0, 0.5 * 0.4 * S), is_fy), on) << "F_y arrow half way along, forces=" << on;
+    EXPECT_FALSE(near(img, at(0, -0.5 * 0.4 * S), is_fy));
+    EXPECT_FALSE(near(img, at(0, 0.4 * S + 0.12), is_fy)) << "the arrow ends at 0.4 x 3 radii";
+  }
+}
+
+// The legend sits in the bottom left corner of each view and lists the surfaces on the
+// road (dry and ice here, not wet or snow), a swatch of each surface's colour.
+TEST(RenderPixels, LegendIsAtTheBottomLeftAndListsTheRoadsSurfaces) {
+  RenderOptions o = small_options("side", true);
+  o.width = 640;
+  o.height = 360;
+  RoadDescription road;
+  road.zones = {{30.0, 60.0, 0.1}};
+  auto exact = [](Rgb c, std::array<float, 3> want) {
+    return std::abs(c.r - std::lround(want[0] * 255)) <= 1 && std::abs(c.g - std::lround(want[1] * 255)) <= 1 &&
+           std::abs(c.b - std::lround(want[2] * 255)) <= 1;
+  };
+  const std::array<float, 3> dry{0.25f, 0.25f, 0.26f}, wet{0.15f, 0.19f, 0.28f}, snow{0.90f, 0.91f, 0.94f},
+      ice{0.62f, 0.80f, 0.96f};
+  // Bounding box of the pixels of one swatch colour in rows y0..y1 (x0, y0, x1, y1, count).
+  auto find = [&](const Image& img, std::array<float, 3> c, int y0, int y1) {
+    std::array<int, 5> b{9999, 9999, -1, -1, 0};
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < img.width / 3; ++x)
+        if (exact(px(img, x, y), c)) {
+          b = {std::min(b[0], x), std::min(b[1], y), std::max(b[2], x), std::max(b[3], y), b[4] + 1};
+        }
+    return b;
+  };
+  for (int views : {1, 2}) {
+    Renderer r(o, road);
+    std::vector<VehicleSnapshot> vs(static_cast<std::size_t>(views), full_car(10.0, "run"));
+    const Image img = r.render(frame_of(0, vs));
+    dump(img, views == 1 ? "legend" : "legend_two_views");
+    const int h = views == 1 ? 360 : 179;  // each view's height
+    for (int k = 0; k < views; ++k) {
+      const int top = k * (h + 2), bottom = top + h;
+      const auto d = find(img, dry, bottom - h / 2, bottom), i = find(img, ice, bottom - h / 2, bottom);
+      EXPECT_GE(d[4], 16) << "dry swatch, view " << k;
+      EXPECT_GE(i[4], 16) << "ice swatch, view " << k;
+      EXPECT_EQ(find(img, wet, bottom - h / 2, bottom)[4], 0) << "no wet road here, view " << k;
+      EXPECT_EQ(find(img, snow, bottom - h / 2, bottom)[4], 0) << "no snow here, view " << k;
+      // Dry above ice (the order dry, wet, snow, ice), square, in the corner.
+      EXPECT_LT(d[3], i[1]);
+      EXPECT_NEAR(d[2] - d[0], d[3] - d[1], 1);
+      EXPECT_LE(d[0], 12) << "near the left edge";
+      EXPECT_GE(i[3], bottom - 16) << "near the bottom edge";
+      EXPECT_EQ(d[0], i[0]) << "one column of swatches";
+    }
+  }
+}
+
+// The car: wheels in arches, seen from the side and from the chase camera (the rims'
+// marked spokes show); tail lamps lit while the driver brakes.
+TEST(RenderPixels, CarWheelsShowInTheirArchesAndBrakeLightsLight) {
+  RenderOptions o = small_options("side");
+  o.width = 640;
+  o.height = 360;
+  {
+    Renderer r(o, RoadDescription{});
+    const Image img = r.render(frame_of(0, {full_car(10.0)}));
+    dump(img, "car_side");
+    for (double dx : {1.35, -1.35}) {  // the right-hand wheels face the side camera
+      const auto c = pixel(r, 0, {10.0 + dx, -0.78 - 0.11, 0.31}, 640, 360);
+      const auto e = pixel(r, 0, {10.0 + dx, -0.78 - 0.11, 0.62}, 640, 360);
+      const auto a = spoke_angle(img, c, std::abs(e[1] - c[1]) + 2);
+      ASSERT_TRUE(a) << "no marked spoke at the wheel x=" << dx;
+      EXPECT_NEAR(angle_diff(*a, 0.0), 0.0, 0.25);
+    }
+  }
+  o.camera = "chase";
+  Renderer r(o, RoadDescription{});
+  VehicleSnapshot v = full_car(10.0);
+  for (auto& w : v.wheels) w.brake_demand = 0;
+  const Image off = r.render(frame_of(0, {v}));
+  for (auto& w : v.wheels) w.brake_demand = 800;
+  const Image on = r.render(frame_of(0.1, {v}));
+  dump(on, "car_chase_braking");
+  int spokes = 0;
+  const auto rr = pixel(r, 0, {10.0 - 1.35, -0.78 - 0.11, 0.31}, 640, 360);
+  for (int dy = -14; dy <= 14; ++dy)
+    for (int dx = -14; dx <= 14; ++dx)
+      if (is_marked_spoke(px(on, rr[0] + dx, rr[1] + dy))) ++spokes;
+  EXPECT_GT(spokes, 3) << "the right rear wheel's rim shows from the chase camera";
+  // The right tail lamp: at the body's rear face (its length 4.4 m about the axles' middle).
+  const auto lamp = pixel(r, 0, {10.0 - 2.2 - 0.01, -0.37 * 1.8, 0.41 * 1.3}, 640, 360);
+  const Rgb a = px(off, lamp[0], lamp[1]), b = px(on, lamp[0], lamp[1]);
+  EXPECT_GT(b.r, 200) << "lit";
+  EXPECT_LT(b.g, 60);
+  EXPECT_LT(a.r, b.r - 80) << "dim while the driver does not brake";
+}
+
+// layout: ghost draws every run in one view (the camera backs off to keep them all in
+// it), the first solid, the others translucent in their colours, each with its HUD rows.
+TEST(RenderPixels, GhostLayoutDrawsAllRunsInOneView) {
+  RenderOptions o = small_options("side", true);
+  o.width = 640;
+  o.height = 360;
+  o.layout = "ghost";
+  Renderer r(o, RoadDescription{});
+  const Image labelled = r.render(frame_of(1.0, {full_car(10.0, "ABS on"), full_car(16.0, "ABS off")}));
+  const Image plain = r.render(frame_of(1.0, {full_car(10.0, ""), full_car(16.0, "")}));
+  dump(labelled, "ghost");
+  EXPECT_FALSE(r.project(1, {10.0, 0.0, 0.5})) << "one view only";
+  const auto c0 = pixel(r, 0, {10.0, -0.9, 0.45}, 640, 360);
+  const auto c1 = pixel(r, 0, {16.0, -0.9, 0.45}, 640, 360);
+  EXPECT_GT(c1[0], c0[0] + 60);
+  EXPECT_TRUE(is_red_body(px(labelled, c0[0], c0[1])));
+  const Rgb blue = px(labelled, c1[0], c1[1]);
+  EXPECT_GT(blue.b, blue.r + 30) << "the second run, translucent blue";
+  // Both labels in the left panel: rows of the large font differ from the unlabelled render.
+  int rows_with_text = 0;
+  for (int y = 0; y < 120; ++y) {
+    int n = 0;
+    for (int x = 0; x < 150; ++x) {
+      const Rgb a = px(labelled, x, y), b = px(plain, x, y);
+      if (std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) > 60) ++n;
+    }
+    if (n > 3) ++rows_with_text;
+  }
+  EXPECT_GT(rows_with_text, 16) << "two labels of the large font";
+}
+
+// The top view draws every run's path (the chassis's) as a trace in its colour, in every
+// view; other cameras draw none.
+TEST(RenderPixels, TopViewTracesEveryRunsPath) {
+  for (const char* camera : {"top", "side"}) {
+    RenderOptions o = small_options(camera);
+    o.width = 640;
+    o.height = 360;
+    Renderer r(o, RoadDescription{});
+    Image img;
+    for (int k = 0; k < 20; ++k) {
+      VehicleSnapshot a = quarter_car(0.5 * k, 0, 0, 1.5), b = quarter_car(0.45 * k, 0, 0, -1.5);
+      r.render(frame_of(0.05 * k, {a, b}), img);
+    }
+    dump(img, std::string("traces_") + camera);
+    const bool top = std::string(camera) == "top";
+    // Behind both cars (at 9.5 m and 8.55 m), where both have been.
+    const auto own = pixel(r, 0, {7.5, 1.5, 0.0}, 640, 360), other = pixel(r, 0, {7.5, -1.5, 0.0}, 640, 360);
+    const Rgb p = px(img, own[0], own[1]), q = px(img, other[0], other[1]);
+    EXPECT_EQ(p.r > p.b + 60, top) << camera << ": the own path, light red";
+    EXPECT_EQ(q.b > q.r + 60, top) << camera << ": the other run's path, light blue, in the first run's view";
   }
 }
 
@@ -476,6 +787,9 @@ TEST(RenderSinks, ErrorsAreRuntimeErrorsWithAClearMessage) {
   std::ofstream(file) << "x";
   EXPECT_THROW(make_png_sink((file / "sub").string(), small_options("chase"), RoadDescription{}), std::runtime_error);
   EXPECT_THROW(make_png_sink(dir.path.string(), small_options("dashcam"), RoadDescription{}), std::runtime_error);
+  RenderOptions mosaic = small_options("chase");
+  mosaic.layout = "mosaic";
+  EXPECT_THROW(make_png_sink(dir.path.string(), mosaic, RoadDescription{}), std::runtime_error);
   RenderOptions zero = small_options("chase");
   zero.width = 0;
   EXPECT_THROW(make_png_sink(dir.path.string(), zero, RoadDescription{}), std::runtime_error);
