@@ -2,8 +2,8 @@
 // a 4-wheel car (or with --quarter a quarter car) from 100 km/h, one view ("ABS on", slip held near 0.12) or two
 // views ("ABS off" locks its wheels and leaves skid marks).
 //
-//   render_bench [--frames N] [--width W] [--height H] [--camera C] [--compare]
-//                [--sink png|mp4|none] [--out PATH] [--no-hud] [--quarter] [--progress]
+//   render_bench [--frames N] [--width W] [--height H] [--camera C] [--compare] [--ghost]
+//                [--sink png|mp4|none] [--out PATH] [--no-hud] [--quarter] [--forces] [--progress]
 //
 // Prints "<sink> WxH camera views: N frames in S s = R frames/s". `none` renders
 // only (Renderer::render in this thread, no encoding).
@@ -46,7 +46,7 @@ RoadDescription bench_road() {
 }
 
 struct CarState {
-  double x = 0, v = 100 / 3.6, spin = 0;
+  double x = 0, v = 100 / 3.6, spin = 0, omega = 0;
 };
 
 bool g_quarter = false;
@@ -67,6 +67,11 @@ VehicleSnapshot car(const std::string& label, const CarState& c, double t, bool 
     w.radius = r;
     w.width = 0.22;
     w.spin_angle = c.spin;
+    w.omega = c.omega;
+    w.fz = g_quarter ? 4000 : 3700;
+    w.fx = -w.fz * (locked ? 0.8 : 0.95);
+    w.fy = w.fz * 0.05 * std::sin(3 * t + i);
+    w.brake_demand = t > 0.2 ? 1500 : 0;
     w.slip = c.v < 0.05 ? 0.0 : locked ? 1.0 : 0.12 + 0.05 * std::sin(40 * t + i);
     w.slip_ref = locked ? 0.0 : 0.12;
     double mu = road.mu;
@@ -84,7 +89,8 @@ VehicleSnapshot car(const std::string& label, const CarState& c, double t, bool 
 void advance(CarState& c, double dt, double decel, bool locked) {
   c.v = std::max(0.0, c.v - decel * dt);
   c.x += c.v * dt;
-  if (!locked) c.spin += c.v * 0.88 / 0.31 * dt;
+  c.omega = locked ? 0.0 : c.v * 0.88 / 0.31;
+  c.spin += c.omega * dt;
 }
 
 }  // namespace
@@ -113,6 +119,8 @@ int main(int argc, char** argv) {
     else if (a == "--compare") compare = true;
     else if (a == "--no-hud") opt.hud = false;
     else if (a == "--quarter") g_quarter = true;
+    else if (a == "--forces") opt.forces = true;
+    else if (a == "--ghost") opt.layout = "ghost";
     else if (a == "--progress") opt.progress = true;
     else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
@@ -149,8 +157,8 @@ int main(int argc, char** argv) {
     const auto t2 = std::chrono::steady_clock::now();
     const double secs = std::chrono::duration<double>(t2 - t1).count();
     const double cpu = cpu_seconds() - c1;
-    std::printf("%s %dx%d %s %d view(s): %d frames in %.2f s = %.1f frames/s, cpu %.2f ms/frame (sink set-up %.0f ms)\n",
-                sink.c_str(), opt.width, opt.height, opt.camera.c_str(), compare ? 2 : 1, frames, secs, frames / secs,
+    std::printf("%s %dx%d %s %d run(s) %s: %d frames in %.2f s = %.1f frames/s, cpu %.2f ms/frame (sink set-up %.0f ms)\n",
+                sink.c_str(), opt.width, opt.height, opt.camera.c_str(), compare ? 2 : 1, opt.layout.c_str(), frames, secs, frames / secs,
                 1000 * cpu / frames, 1000 * std::chrono::duration<double>(t1 - t0).count());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_bench: %s\n", e.what());
