@@ -386,11 +386,20 @@ struct Renderer::Impl {
     }
   }
 
-  // A box per wheel is shadow enough (the shadow pass pays per triangle too).
-  static void add_wheel_proxies(std::vector<Vertex>& out, const VehicleSnapshot& v) {
+  // Boxes cast the shadow (the shadow pass pays per triangle too): the body's lower
+  // part and its cabin, a box per wheel.
+  static void add_shadow_proxies(std::vector<Vertex>& out, const VehicleSnapshot& v) {
+    Isometry3d T;
+    const detail::BodyShape b = body_shape(v, T);
+    const Rgba white{1, 1, 1, 1};
+    const double L = b.length, W = b.width, belt = b.car ? b.ground + 0.62 * (b.top - b.ground) : b.top;
+    detail::add_box(out, T, Vector3d(0, 0, 0.5 * (b.bottom + belt)), Vector3d(0.5 * L, 0.5 * W, 0.5 * (belt - b.bottom)), white);
+    if (b.car)
+      detail::add_box(out, T, Vector3d(-0.075 * L, 0, 0.5 * (belt + b.top)), Vector3d(0.275 * L, 0.43 * W, 0.5 * (b.top - belt)),
+                      white);
     for (const auto& w : v.wheels) {
-      const Isometry3d T = Eigen::Translation3d(vec(w.position)) * quat(w.orientation);
-      detail::add_box(out, T, Vector3d::Zero(), Vector3d(0.85 * w.radius, 0.5 * w.width, 0.85 * w.radius), Rgba{1, 1, 1, 1});
+      const Isometry3d Tw = Eigen::Translation3d(vec(w.position)) * quat(w.orientation);
+      detail::add_box(out, Tw, Vector3d::Zero(), Vector3d(0.85 * w.radius, 0.5 * w.width, 0.85 * w.radius), white);
     }
   }
 
@@ -873,6 +882,40 @@ struct Renderer::Impl {
     glUniform4f(u_color, 1, 1, 1, 1);
     if (!road.mu_varies_in_time) ground.draw(grass_n + road_n, zones_n);
     ground.draw(grass_n + road_n + zones_n, marks_n);
+    // Where the other runs are (split layout): their bodies' outlines on the road, in
+    // their colours, under the skid marks (a body would hide the own car's wheel).
+    if (shown.size() == 1 && fr.views.size() > 1) {
+      scratch.clear();
+      for (std::size_t j = 0; j < fr.views.size(); ++j) {
+        if (j == own) continue;
+        Isometry3d T;
+        const detail::BodyShape b = body_shape(fr.views[j], T);
+        std::array<Eigen::Vector2d, 4> c;
+        for (int k = 0; k < 4; ++k) {
+          const Vector3d p = T * Vector3d((k == 1 || k == 2 ? 0.5 : -0.5) * b.length, (k >= 2 ? 0.5 : -0.5) * b.width, 0);
+          c[static_cast<std::size_t>(k)] = Eigen::Vector2d(p.x(), p.y());
+        }
+        // The outline, 0.1 m wide inside the edge.
+        Rgba g = body_light(j);
+        g[3] = 0.85f;
+        for (int k = 0; k < 4; ++k) {
+          const Eigen::Vector2d& p0 = c[static_cast<std::size_t>(k)];
+          const Eigen::Vector2d& p1 = c[static_cast<std::size_t>((k + 1) % 4)];
+          const Eigen::Vector2d centre = 0.25 * (c[0] + c[1] + c[2] + c[3]);
+          auto in = [&](const Eigen::Vector2d& p) {
+            const Eigen::Vector2d d = centre - p;
+            return Eigen::Vector2d(p + d * (0.1 / std::max(0.1, d.norm())) * 1.4142);
+          };
+          detail::add_ground_quad(scratch, {p0, p1, in(p1), in(p0)}, g);
+        }
+      }
+      s.footprint_mesh->upload(scratch, true);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      s.footprint_mesh->draw();
+      glDisable(GL_BLEND);
+    }
+
     // The paths of every run (top view): where each went, at a glance; under the skid marks.
     if (opt.camera == "top") {
       for (std::size_t i = 0; i < fr.views.size() && i < runs.size(); ++i) {
@@ -910,37 +953,12 @@ struct Renderer::Impl {
       glDisable(GL_STENCIL_TEST);
       glDisable(GL_BLEND);
     }
-    // Where the other runs are (split layout): their bodies' outlines on the road, in
-    // their colours, translucent (a body would hide the own car's wheel).
-    if (shown.size() == 1 && fr.views.size() > 1) {
-      scratch.clear();
-      for (std::size_t j = 0; j < fr.views.size(); ++j) {
-        if (j == own) continue;
-        Isometry3d T;
-        const detail::BodyShape b = body_shape(fr.views[j], T);
-        std::array<Eigen::Vector2d, 4> c;
-        for (int k = 0; k < 4; ++k) {
-          const Vector3d p = T * Vector3d((k == 1 || k == 2 ? 0.5 : -0.5) * b.length, (k >= 2 ? 0.5 : -0.5) * b.width, 0);
-          c[static_cast<std::size_t>(k)] = Eigen::Vector2d(p.x(), p.y());
-        }
-        Rgba g = body_colour(j);
-        g[3] = 0.55f;
-        detail::add_ground_quad(scratch, c, g);
-      }
-      s.footprint_mesh->upload(scratch, true);
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-      s.footprint_mesh->draw();
-      glDisable(GL_BLEND);
-    }
-
     // The vehicles, built in world coordinates: the own car, the others' wheels (ghost
     // layout), then the force arrows, then the others' translucent bodies (ghost layout).
     scratch.clear();
-    add_vehicle_body(scratch, v, body_colour(own), false);
-    const auto body_n = static_cast<GLsizei>(scratch.size());
-    for (std::size_t i : shown) add_wheel_proxies(scratch, fr.views[i]);
+    for (std::size_t i : shown) add_shadow_proxies(scratch, fr.views[i]);
     const auto caster_n = static_cast<GLsizei>(scratch.size());
+    add_vehicle_body(scratch, v, body_colour(own), false);
     for (std::size_t i : shown) add_wheels(scratch, fr.views[i]);
     const auto opaque_end = static_cast<GLsizei>(scratch.size());
     if (opt.forces)
@@ -981,7 +999,6 @@ struct Renderer::Impl {
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     posts.draw();
-    s.dynamic_mesh->draw(0, body_n);
     s.dynamic_mesh->draw(caster_n, opaque_end - caster_n);
     if (s.dynamic_mesh->size() > forces_end) {
       // Translucent bodies: depth first, then colour where that depth is, so that each
