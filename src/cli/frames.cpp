@@ -53,6 +53,8 @@ render::RoadDescription road_of(const Scenario& sc) {
   rd.x_begin = -20.0;
   rd.x_end = std::min(5000.0, v_max * sc.sim.duration * 1.2 + 60.0);
   rd.mu = sc.road.mu_time(0.0);
+  // A circle leaves the 7 m road: draw a pad that holds it (centred on y = 0, the circle reaches 2 R).
+  if (sc.car() && sc.driver.steering_mode == SteeringMode::Circle) rd.width = std::max(rd.width, 4.0 * sc.driver.circle_radius + 20.0);
   rd.mu_varies_in_time = !sc.road.mu_time.is_constant();
   for (const auto& p : sc.road.mu_time.points) rd.mu_levels.push_back(p.second);
   if (sc.road.has_zones) {
