@@ -506,8 +506,8 @@ struct Renderer::Impl {
       c.fovy_deg = 40;
       const double t = 2.0 * std::tan(0.5 * c.fovy_deg * std::numbers::pi / 180.0);
       // 24 m of road from top to bottom of a full-height view (12 m in a half-height one),
-      // at least the road's width and a margin; wide enough for every run shown.
-      const double extent = std::max(road.width + 5.0, 24.0 * double(r.h) / double(std::max(opt.height, 1)));
+      // at least the road's width (up to 12 m) and a margin; wide enough for every run shown.
+      const double extent = std::max(std::min(road.width, 12.0) + 5.0, 24.0 * double(r.h) / double(std::max(opt.height, 1)));
       const double d = std::max({extent / t, (spread_x + L + 12.0) / (t * aspect), (spread_y + 8.0) / t});
       c.eye = Vector3d(p.x() + 4.0 * k, p.y(), d);
       c.target = Vector3d(p.x() + 4.0 * k, p.y(), 0.0);
