@@ -10,4 +10,5 @@ rm -rf "$out/frames"
 args=(--out "$out" --frames "$out/frames")
 command -v ffmpeg >/dev/null 2>&1 && args+=(--video "$out/abs-on-vs-off.mp4")
 "$TL_BUILD/src/tractionlab" compare scenarios/paper/elhadri-braking.yaml "${args[@]}" ${TL_MAIN_JOB_ARGS:-}
+mkdir -p docs/img && cp "$out/frames/frame_000060.png" docs/img/main-job.png   # the README's picture: t = 2 s at 30 frames/s
 echo "report: $out/comparison.md   figures: $out/plots/   frames: $out/frames/"

@@ -4,8 +4,10 @@
 // shape is their own (lists of areas, the initial speed, per-axle controllers,
 // expectations), applies presets and --set overrides, and runs the rules that
 // span sections (rules.cpp). Derived values: derive.cpp.
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -175,21 +177,58 @@ void read_tir_file(const Reader& r, const YAML::Node& tire, Scenario& sc) {
   if (sc.tire.tir_pressure && !(*sc.tire.tir_pressure > 0.0)) r.fail(tire["pressure"], "tire.pressure", "'tire.pressure' must be > 0 (Pa)");
 }
 
+// Counts documents without building them, and remembers where the second starts.
+class DocumentCounter final : public YAML::EventHandler {
+ public:
+  YAML::Mark second = YAML::Mark::null_mark();
+  int documents = 0;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents == 2) second = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+[[noreturn]] void fail_at(const std::string& file, const YAML::Mark& m, const std::string& what) {
+  throw ScenarioError(file + ":" + std::to_string(m.is_null() ? 1 : m.line + 1) + ":" +
+                      std::to_string(m.is_null() ? 1 : m.column + 1) + ": " + what);
+}
+
 YAML::Node parse_one_document(const std::string& text, const std::string& file) {
-  std::vector<YAML::Node> docs;
+  // A scenario is text: a control character (a NUL byte, ...) is refused before the
+  // parser sees it (yaml-cpp 0.7's LoadAll never returns on some such inputs).
+  int line = 1, col = 1;
+  for (unsigned char c : text) {
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", c);
+      throw ScenarioError(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": a control character (byte " +
+                          hex + ") (expected text: a scenario is a YAML text file)");
+    }
+    if (c == '\n') ++line, col = 1;
+    else ++col;
+  }
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    root = YAML::Load(text);
+    std::stringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    // At most two documents are looked at: the second is already an error.
+    for (int i = 0; i < 2 && parser.HandleNextDocument(counter); ++i) {
+    }
+    if (counter.documents > 1)
+      fail_at(file, counter.second, "a second YAML document (expected one scenario per file: nothing after a '---' line)");
   } catch (const YAML::ParserException& e) {
-    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                        ": not valid YAML: " + e.msg + " (expected a YAML mapping of scenario keys)");
+    fail_at(file, e.mark, "not valid YAML: " + e.msg + " (expected a YAML mapping of scenario keys)");
   }
-  if (docs.size() > 1) {
-    const YAML::Mark m = docs[1].Mark();
-    throw ScenarioError(file + ":" + std::to_string(m.is_null() ? 1 : m.line + 1) + ":" +
-                        std::to_string(m.is_null() ? 1 : m.column + 1) +
-                        ": a second YAML document (expected one scenario per file: nothing after a '---' line)");
-  }
-  return docs.empty() ? YAML::Node() : docs.front();
+  return root;
 }
 
 }  // namespace

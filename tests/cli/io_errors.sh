@@ -132,13 +132,19 @@ expect code2-usage 2 "unknown option '--outt'" run "$PAPER" --outt x
 expect code3 3 "non-finite" run "$PAPER" --set sim.plant=ode --set vehicle.mass=1e-300 --set vehicle.wheel_mass=1e-301 --out nonfinite --quiet
 expect code4 4 "cannot create directories" run "$PAPER" "${SHORT[@]}" --out afile/x --quiet
 # Out of memory: 5e6 grid values in 100 MB of address space (std::bad_alloc, once a crash).
-(
-  ulimit -v 100000
-  "$TL" sweep "$PAPER" --grid road.mu=0:1:2e-7 --dry-run >/dev/null 2>"$W/oom.log"
-  echo $? >"$W/oom.rc"
-)
-[ "$(cat oom.rc)" = 5 ] || fail "out of memory: exit $(cat oom.rc), expected 5 ($(cat oom.log))"
-grep -q "^tractionlab sweep: out of memory (std::bad_alloc)" oom.log || fail "out of memory: $(cat oom.log)"
+# Not under AddressSanitizer: its shadow memory needs terabytes of address space, so
+# ulimit -v stops the sanitizer itself, not the program.
+if [ -n "${ASAN_OPTIONS:-}" ]; then
+  echo "out of memory: skipped under AddressSanitizer (ulimit -v cannot limit an ASan process)"
+else
+  (
+    ulimit -v 100000
+    "$TL" sweep "$PAPER" --grid road.mu=0:1:2e-7 --dry-run >/dev/null 2>"$W/oom.log"
+    echo $? >"$W/oom.rc"
+  )
+  [ "$(cat oom.rc)" = 5 ] || fail "out of memory: exit $(cat oom.rc), expected 5 ($(cat oom.log))"
+  grep -q "^tractionlab sweep: out of memory (std::bad_alloc)" oom.log || fail "out of memory: $(cat oom.log)"
+fi
 "$TL" --help | grep -q "4 I/O failure" || fail "usage: exit status 4 not described"
 "$TL" --help | grep -q "5 internal error" || fail "usage: exit status 5 not described"
 

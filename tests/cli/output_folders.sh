@@ -140,7 +140,8 @@ expect samples-run 2 "manifest.json and sweep.csv list every run, so a sweep tha
   sweep "$PAPER" --samples 20000000 "${V[@]}" --out big-mc
 [ ! -e big-mc ] || fail "samples-run: the refused sweep made its folder"
 # 1e8 samples as a dry run: the first lines come at once, in bounded memory.
-( ulimit -v 400000; timeout 10 "$TL" sweep "$PAPER" --samples 100000000 "${V[@]}" --dry-run --shard 0/1000000 | head -3 >mc-head.txt )
+# (ulimit -v only where AddressSanitizer does not run: its shadow memory needs terabytes of address space.)
+( [ -n "${ASAN_OPTIONS:-}" ] || ulimit -v 400000; timeout 10 "$TL" sweep "$PAPER" --samples 100000000 "${V[@]}" --dry-run --shard 0/1000000 | head -3 >mc-head.txt )
 [ "$(head -1 mc-head.txt)" = "100000000 runs; shard 0/1000000 has 100" ] || fail "samples 1e8 dry run: $(cat mc-head.txt)"
 grep -q '^s00000000  seed ' mc-head.txt || fail "samples 1e8 dry run ids: $(cat mc-head.txt)"
 
