@@ -1,0 +1,120 @@
+// The `tire:` section: the tire models' parameters and their field descriptions.
+// Part of scenario.hpp.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tractionlab/scenario/choices.hpp"
+#include "tractionlab/tire/combined.hpp"
+#include "tractionlab/tire/lateral.hpp"
+#include "tractionlab/tire/magic_formula.hpp"
+#include "tractionlab/tire/mf61.hpp"
+#include "tractionlab/tire/tir.hpp"
+#include "tractionlab/tire/transient.hpp"
+
+namespace tl {
+
+/// tire.model: the two coefficient sets of eq. (9), or a .tir property file (MF 6.1).
+enum class TireModel { MagicFormula, Pacejka89, Tir };
+
+struct TireSpec {
+  TireModel model = TireModel::MagicFormula;  ///< magic_formula | pacejka89 | tir (lon.model follows the first two)
+  tire::LongitudinalParams lon{};  ///< tir: the B, C, D, E fit of the file's pure longitudinal curve (derive(), for the controller)
+  tire::TransientParams transient{};
+  std::optional<double> low_speed_damping;  ///< c0 as given, N s/m; empty (auto): critical damping of the standstill patch spring
+  bool damping_auto = true;  ///< derived: !low_speed_damping
+  // The car's lateral and combined-slip tire (docs/model.md).
+  tire::LateralParams lat{};
+  tire::CombinedParams combined{};
+  double lateral_relaxation_length = 0.3;  ///< sigma_y, m
+  // model tir (docs/tire-mf61.md): the file, its pressure, how the road friction enters.
+  std::string tir_file;                   ///< tire.file as written (relative to the scenario file)
+  std::optional<double> tir_pressure;     ///< tire.pressure, Pa; empty: the file's INFLPRES
+  tire::RoadFriction road_friction = tire::RoadFriction::ScalingFactors;  ///< tire.road_friction
+  std::shared_ptr<const tire::TirFile> tir;  ///< the parsed file (the loader reads it); null unless model tir
+  bool is_tir() const { return model == TireModel::Tir; }
+};
+
+/// The Magic Formula's two parameter sets (tire.model and tire.lateral.model).
+inline constexpr Named<tire::Model> kTireModels[] = {
+    {"magic_formula", tire::Model::Direct, "direct coefficients B, C, D, E, Sh, Sv (eq. 9)"},
+    {"pacejka89", tire::Model::Pacejka89, "Pacejka '89 load-dependent coefficients (b0..b13, a0..a17)"}};
+inline constexpr Named<TireModel> kLonTireModels[] = {
+    {"magic_formula", TireModel::MagicFormula, "direct coefficients B, C, D, E, Sh, Sv (eq. 9)"},
+    {"pacejka89", TireModel::Pacejka89, "Pacejka '89 load-dependent coefficients (b0..b13)"},
+    {"tir", TireModel::Tir, "a .tir tyre property file: Magic Formula 6.1 (docs/tire-mf61.md)"}};
+inline constexpr Named<tire::RoadFriction> kRoadFrictions[] = {
+    {"scaling", tire::RoadFriction::ScalingFactors, "the MF's own way: LMUX, LMUY times mu/mu0 (slip stiffness kept, peak slip moves less)"},
+    {"linear", tire::RoadFriction::SimilarityLinear, "F = (mu/mu0) F0(kappa, alpha): eq. (10), the whole curve scaled"},
+    {"pacejka", tire::RoadFriction::SimilarityPacejka, "F = (mu/mu0) F0((mu0/mu) kappa, ...): slip stiffness kept, peak slip times mu/mu0"}};
+inline constexpr Named<tire::Similarity> kSimilarities[] = {
+    {"linear", tire::Similarity::Linear, "F = (mu/mu0) F0(s): eq. (10), what the adaptive law assumes"},
+    {"pacejka", tire::Similarity::Pacejka, "F = (mu/mu0) F0((mu0/mu) s): slip stiffness kept"}};
+inline constexpr Named<tire::Combination> kCombinations[] = {
+    {"friction_ellipse", tire::Combination::FrictionEllipse, "the pure forces scaled onto the friction ellipse"},
+    {"weighting_functions", tire::Combination::WeightingFunctions, "the Magic Formula's G_xa, G_yk"}};
+
+template <class V>
+void describe(V& v, TireSpec& t) {
+  auto& lon = t.lon;
+  v.custom("preset", "name or file", "", "", "a tire preset (scenarios/presets/tire/NAME.yaml, or a .yaml path); the section's other keys override it");
+  v.req(kBothModels).choice("model", t.model, kLonTireModels, "the longitudinal coefficient set, or a .tir file");
+  const char* lon_model = row_of(std::span<const Named<TireModel>>(kLonTireModels), t.model).name;
+  const char* lat_model = row_of(std::span<const Named<tire::Model>>(kTireModels), t.lat.model).name;
+  const bool tir = t.is_tir();
+  v.variant(!tir && lon.model == tire::Model::Direct, "model magic_formula", lon_model, [&] {
+    v.req(kBothModels).positive("B", lon.direct.B, "1", "stiffness factor");
+    v.req(kBothModels).positive("C", lon.direct.C, "1", "shape factor");
+    v.req(kBothModels).positive("D", lon.direct.D, "1", "peak factor: force / F_z at mu0");
+    v.req(kBothModels).at_most("E", lon.direct.E, 1.0, "1", "curvature factor", " (E > 1 folds the curve back)");
+    v.number("Sh", lon.direct.Sh, "1", "horizontal shift, slip units");
+    v.number("Sv", lon.direct.Sv, "1", "vertical shift, force / F_z");
+  });
+  v.variant(tir, "model tir", lon_model, [&] {
+    v.req(kBothModels).text("file", t.tir_file, "the .tir file (MF 6.1, 6.2, 5.2, PAC2002), relative to the scenario file; every wheel");
+    v.def("the file's INFLPRES").positive("pressure", t.tir_pressure, "Pa", "inflation pressure");
+    v.def("scaling").choice("road_friction", t.road_friction, kRoadFrictions, "how the road friction mu / mu0 enters the MF (docs/tire-mf61.md)");
+  });
+  v.positive("mu0", lon.mu0, "1", "the friction the coefficients were fitted on");
+  v.variant(!tir, "model magic_formula | pacejka89", lon_model, [&] {
+    v.choice("similarity", lon.similarity, kSimilarities, "how the road friction mu scales the curve");
+  });
+  v.positive("relaxation_length", t.transient.relaxation_length, "m", "sigma: transient slip's relaxation length");
+  v.def("auto").nonneg_or_auto("low_speed_damping", t.low_speed_damping, "N s/m", "c0 of the low-speed damping; auto: critical damping of the standstill patch spring");
+  v.positive("low_speed_velocity", t.transient.v_low, "m/s", "speed below which the damping fades in");
+  // (The variant outside model_only: a quarter car's tir tire refuses these keys too.)
+  v.variant(!tir, "model magic_formula | pacejka89", lon_model, [&] {
+  v.model_only(kCar, " (the quarter car has no lateral force)", [&] {
+    v.req(kCar).section("lateral", "the lateral curve (car)", [&] {
+      v.def("magic_formula").choice("model", t.lat.model, kTireModels, "the lateral coefficient set");
+      v.variant(t.lat.model == tire::Model::Direct, "model magic_formula", lat_model, [&] {
+        v.req(kCar).positive("B", t.lat.direct.B, "1/rad", "stiffness factor");
+        v.req(kCar).positive("C", t.lat.direct.C, "1", "shape factor");
+        v.req(kCar).positive("D", t.lat.direct.D, "1", "peak factor: force / F_z at mu0");
+        v.req(kCar).at_most("E", t.lat.direct.E, 1.0, "1", "curvature factor", "");
+        v.number("Sh", t.lat.direct.Sh, "rad", "horizontal shift");
+        v.number("Sv", t.lat.direct.Sv, "1", "vertical shift, force / F_z");
+      });
+      v.variant(t.lat.model == tire::Model::Pacejka89, "model pacejka89", lat_model, [&] {
+        for (std::size_t i = 0; i < t.lat.a89.size(); ++i)
+          v.req(kCar).number(kPacejkaA[i], t.lat.a89[i], "", "Pacejka '89 lateral coefficient");
+      });
+    });
+    v.choice("combined", t.combined.method, kCombinations, "combined slip");
+  });
+  });
+  v.model_only(kCar, " (the quarter car has no lateral force)", [&] {
+    v.positive("lateral_relaxation_length", t.lateral_relaxation_length, "m", "sigma_y");
+  });
+  v.variant(!tir && lon.model == tire::Model::Pacejka89, "model pacejka89", lon_model, [&] {
+    for (std::size_t i = 0; i < lon.b89.size(); ++i) v.req(kBothModels).number(kPacejkaB[i], lon.b89[i], "", "Pacejka '89 longitudinal coefficient");
+  });
+  v.rule({"b0"}, true, [&] { return tir || lon.model != tire::Model::Pacejka89 || lon.b89[0] > 0.0; }, "'{P}.b0' (shape factor C) must be > 0");
+}
+
+}  // namespace tl
