@@ -117,14 +117,21 @@ fi
 
 # A worker killed in the middle of a run: that run is recorded with the signal, a new
 # worker runs the rest, the sweep exits 1; the rerun completes it to the reference table.
-"$TL" sweep "$PAPER" --out "$W/workerkill" "${KAXES[@]}" -j1 &
-spid=$!
-wait_complete "$W/workerkill" 1 0.01
-pkill -KILL -P "$spid" 2>/dev/null
-wait "$spid"
-rc=$?
-nerr=$(ls "$W"/workerkill/runs/*/error.txt 2>/dev/null | wc -l)
-ndone=$(ls "$W"/workerkill/runs/*/summary.json 2>/dev/null | wc -l)
+# The kill must land inside a run: one that lands between two runs (or after the last,
+# on a loaded machine) tests nothing, so such a try is repeated (at most 5 tries).
+for try in 1 2 3 4 5; do
+  rm -rf "$W/workerkill"
+  "$TL" sweep "$PAPER" --out "$W/workerkill" "${KAXES[@]}" -j1 &
+  spid=$!
+  wait_complete "$W/workerkill" 1 0.01
+  pkill -KILL -P "$spid" 2>/dev/null
+  wait "$spid"
+  rc=$?
+  nerr=$(ls "$W"/workerkill/runs/*/error.txt 2>/dev/null | wc -l)
+  ndone=$(ls "$W"/workerkill/runs/*/summary.json 2>/dev/null | wc -l)
+  [ "$nerr" -eq 0 ] || break
+  echo "worker kill, try $try: the kill came between runs or after the last ($ndone complete); again"
+done
 if [ "$nerr" -eq 1 ]; then
   [ $rc -eq 1 ] || fail "worker kill: exit $rc, expected 1"
   grep -q "terminated by signal 9 " "$W"/workerkill/runs/*/error.txt || fail "worker kill: $(cat "$W"/workerkill/runs/*/error.txt)"
