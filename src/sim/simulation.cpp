@@ -139,6 +139,7 @@ void Simulation::step() {
       m.wheel_speed = s.wheels[i].speed;
       m.brake_demand = demand_.wheels[i].brake;
       m.drive_demand = demand_.wheels[i].drive;
+      m.wheel = static_cast<int>(i);
       cmd_[i] = ctrl_[i]->update(m, dt * static_cast<double>(control_every_));
     }
   }

@@ -9,15 +9,29 @@
 namespace tl::ctrl {
 
 /// What one control tick sees. The paper assumes both speeds are sensed (sec. 7).
+/// With ideal sensing (the default) v and wheel_speed are the plant's true values;
+/// with a sensor chain they are what the ECU knows (v then its reference-speed estimate).
 struct WheelMeasurement {
   double t = 0.0;             ///< time, s
   double v = 0.0;             ///< vehicle speed over ground at the hub, m/s, positive forward (ISO x)
   double wheel_speed = 0.0;   ///< circumferential wheel speed r w, m/s, positive rolling forward
   double brake_demand = 0.0;  ///< driver's brake torque demand, N m, magnitude (>= 0)
   double drive_demand = 0.0;  ///< driver's drive torque demand, N m, positive forward
+  int wheel = 0;              ///< wheel index: 0 the quarter car; car 0 FL, 1 FR, 2 RL, 3 RR
+  bool v_estimated = false;   ///< true when v is the ECU's estimate, false when it is the true speed
+  double ax = 0.0;            ///< sensed longitudinal acceleration of the body, m/s^2, positive forward (0: no sensor)
+  double ay = 0.0;            ///< sensed lateral acceleration of the body, m/s^2, positive left (0: no sensor)
+  double yaw_rate = 0.0;      ///< sensed yaw rate, rad/s, positive counter-clockwise seen from above (0: no sensor)
+  double brake_pressure = 0.0;  ///< wheel-cylinder pressure, Pa, >= 0 (0 with the torque actuator)
 };
 
 enum class Phase { Inactive, Braking, Traction };
+
+/// How a command acts on a hydraulic modulator: Torque (the default) asks for
+/// brake_torque and an inner pressure loop sets the valves; Build, Hold, Dump set the
+/// wheel's inlet/outlet valves directly (as production ABS does). With the torque
+/// actuator (no modulator) Build/Hold/Dump are not allowed.
+enum class Valve { Torque, Build, Hold, Dump };
 
 /// What one control tick returns.
 struct WheelCommand {
@@ -27,6 +41,7 @@ struct WheelCommand {
   double slip_ref = 0.0;      ///< slip reference of the active law, paper sign (positive braking), 1; 0 when inactive
   double mu_est = 0.0;        ///< friction estimate theta_hat, 1; 0 for controllers without one
   double control = 0.0;       ///< the control term u (after smoothing), N m, signed torque
+  Valve valve = Valve::Torque;  ///< Torque: brake_torque is the request; else the valve state (hydraulic actuator)
 };
 
 class WheelController {
