@@ -63,6 +63,9 @@ if(TL_ENABLE_RENDER AND TARGET tractionlab_frames)
   add_test(NAME cli/frames_module COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/frames_module.sh $<TARGET_FILE:tractionlab>
            $<TARGET_FILE:tractionlab_frames> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-frames-module)
   set_tests_properties(cli/frames_module PROPERTIES TIMEOUT 60)
+  add_test(NAME cli/frame_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/frame_paths.sh $<TARGET_FILE:tractionlab>
+           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-frame-paths)
+  set_tests_properties(cli/frame_paths PROPERTIES TIMEOUT 60)
 endif()
 
 if(TL_ENABLE_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)

@@ -159,13 +159,15 @@ class VideoEncoder final : public Encoder {
     ::fcntl(fds[1], F_SETPIPE_SZ, 1 << 20);  // fewer wake-ups per 3.7 MB frame; best effort
     const std::string size = std::to_string(detail::even_up(o.width)) + "x" + std::to_string(detail::even_up(o.height));
     const std::string fps = fmt_double(o.fps);
+    // The output goes as "file:PATH": a path ffmpeg would otherwise read as an option
+    // ("-x.mp4") or as a protocol ("pipe:1", "http:...") is a file name, nothing else.
     std::vector<std::string> args = {"ffmpeg", "-hide_banner", "-loglevel", "error", "-nostats", "-y",
                                      "-f", "rawvideo", "-pix_fmt", "yuv420p", "-s", size, "-framerate", fps,
                                      "-i", "pipe:0",
                                      "-c:v", "libx264", "-preset", "ultrafast", "-pix_fmt", "yuv420p",
                                      "-colorspace", "smpte170m", "-color_primaries", "smpte170m",
                                      "-color_trc", "smpte170m", "-color_range", "tv",
-                                     "-movflags", "+faststart", path_};
+                                     "-movflags", "+faststart", "file:" + path_};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

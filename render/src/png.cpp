@@ -1,6 +1,9 @@
 #include <png.h>
 #include <zlib.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
@@ -71,15 +74,40 @@ void write_png(const std::string& path, const Image& img, int level) {
   for (int y = 0; y < img.height; ++y) {
     rows[static_cast<std::size_t>(y)] = data + static_cast<std::size_t>(img.height - 1 - y) * stride;
   }
-  std::FILE* fp = std::fopen(path.c_str(), "wb");
-  if (!fp) throw std::runtime_error("render: cannot open '" + path + "' for writing: " + std::strerror(errno));
+  // Written as PATH.part, created with O_EXCL | O_NOFOLLOW (whatever is planted at that
+  // name, a symlink included, is unlinked as a name and never followed or written
+  // into), then renamed over PATH: a frame appears only when complete, and a symlink at
+  // PATH is replaced, not followed. (Not fsync'd: a frame is not a result a reader
+  // trusts after a power cut; the run's summary is.)
+  const std::string part = path + ".part";
+  ::unlink(part.c_str());
+  const int fd = ::open(part.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("render: cannot create '" + part + "': " + std::strerror(errno));
+  std::FILE* fp = ::fdopen(fd, "wb");
+  if (!fp) {
+    const int e = errno;
+    ::close(fd);
+    ::unlink(part.c_str());
+    throw std::runtime_error("render: cannot open '" + part + "' for writing: " + std::strerror(e));
+  }
   static thread_local std::vector<char> buffer(1 << 20);
   std::setvbuf(fp, buffer.data(), _IOFBF, buffer.size());
   PngError err;
   const bool ok = write_rows(fp, rows.data(), img.width, img.height, level, &err);
+  const bool flushed = std::fflush(fp) == 0 && !std::ferror(fp);
+  const int flush_errno = errno;
   const bool closed = std::fclose(fp) == 0;
-  if (!ok) throw std::runtime_error("render: libpng failed writing '" + path + "': " + err.message);
-  if (!closed) throw std::runtime_error("render: error closing '" + path + "': " + std::strerror(errno));
+  const int close_errno = errno;
+  if (!ok || !flushed || !closed) {
+    ::unlink(part.c_str());
+    if (!ok) throw std::runtime_error("render: libpng failed writing '" + path + "': " + err.message);
+    throw std::runtime_error("render: error writing '" + path + "': " + std::strerror(!flushed ? flush_errno : close_errno));
+  }
+  if (::rename(part.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(part.c_str());
+    throw std::runtime_error("render: cannot rename '" + part + "' to '" + path + "': " + std::strerror(e));
+  }
 }
 
 }  // namespace tl::render

@@ -157,6 +157,14 @@ void refuse_outputs_that_cannot_fit(const std::vector<Scenario>& scs, const fs::
                                " PNG frames of " + std::to_string(scs.front().render.width) + "x" +
                                std::to_string(scs.front().render.height) + ")",
                            fr.frames_dir, frame_bytes(scs.front()), "lower render.fps or the frame size, or shorten sim.duration");
+  if (!fr.video.empty()) {
+    const fs::path parent = fs::path(fr.video).parent_path();
+    refuse_what_cannot_fit("the video (" + io::shortest(std::floor(scs.front().sim.duration * scs.front().render.fps) + 1) +
+                               " frames of " + std::to_string(scs.front().render.width) + "x" +
+                               std::to_string(scs.front().render.height) + ")",
+                           parent.empty() ? fs::path(".") : parent, video_bytes(scs.front()),
+                           "lower render.fps or the frame size, or shorten sim.duration");
+  }
 }
 
 void report_failures(const Scenario& sc, const RunResult& r) {

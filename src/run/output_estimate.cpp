@@ -32,6 +32,11 @@ double frame_bytes(const Scenario& sc) {
   return frames * sc.render.width * sc.render.height * kPngBytesPerPixel;
 }
 
+double video_bytes(const Scenario& sc) {
+  const double frames = std::floor(sc.sim.duration * sc.render.fps) + 1.0;
+  return frames * sc.render.width * sc.render.height * kVideoBytesPerPixel;
+}
+
 std::optional<double> free_bytes(const std::string& path) {
   fs::path p = path.empty() ? fs::path(".") : fs::path(path);
   std::error_code ec;

@@ -125,6 +125,9 @@ expect huge-nocsv-ok 0 "" check "$PAPER" --set sim.duration=1e6
 expect huge-frames 2 "the frames \(.* PNG frames of 1280x720\) may write up to about .* free" \
   run "$PAPER" --set sim.duration=1e5 --set "render={fps: 1000}" --no-csv --out hugeframes
 [ ! -e hugeframes ] || fail "huge-frames: the refused run made its folder"
+expect huge-video 2 "the video \(.* frames of 1280x720\) may write up to about .* free" \
+  run "$PAPER" --set sim.duration=1e5 --set "render={fps: 1000}" --no-csv --out hugevideo --video hugevideo.mp4
+[ ! -e hugevideo ] && [ ! -e hugevideo.mp4 ] || fail "huge-video: the refused run made its folder or its video"
 expect huge-sweep 2 "runs of this shard may write up to about .* free; leave out --csv" \
   sweep "$PAPER" --set sim.duration=1e5 --set sim.stop_speed=0 --grid road.mu=0.1:1:0.1 --csv --out hugesweep
 [ ! -e hugesweep ] || fail "huge-sweep: the refused sweep made its folder"

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -820,4 +821,34 @@ TEST(RenderSinks, ErrorsAreRuntimeErrorsWithAClearMessage) {
       EXPECT_NE(std::string(e.what()).find("ffmpeg"), std::string::npos) << e.what();
     }
   }
+}
+
+// write_png creates PATH.part with O_EXCL | O_NOFOLLOW and renames it over PATH: a
+// symlink planted at either name (while a run writes frames) is replaced, never
+// followed, and no .part is left.
+TEST(RenderFiles, WritePngNeverFollowsASymlinkAtTheFrameOrItsPart) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "tl-render-symlink";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto target_frame = dir / "target-frame", target_part = dir / "target-part";
+  std::ofstream(target_frame) << "precious";
+  std::ofstream(target_part) << "precious";
+  fs::create_symlink(target_frame, dir / "frame.png");
+  fs::create_symlink(target_part, dir / "frame.png.part");
+  Image img;
+  img.width = 4;
+  img.height = 2;
+  img.rgba.assign(4 * 2 * 4, 200);
+  write_png((dir / "frame.png").string(), img);
+  auto read = [](const fs::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(read(target_frame), "precious");
+  EXPECT_EQ(read(target_part), "precious");
+  EXPECT_FALSE(fs::is_symlink(dir / "frame.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "frame.png"));
+  EXPECT_FALSE(fs::exists(fs::symlink_status(dir / "frame.png.part")));
+  EXPECT_EQ(read(dir / "frame.png").substr(1, 3), "PNG");
+  fs::remove_all(dir);
 }
