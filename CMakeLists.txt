@@ -40,6 +40,30 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# Python bindings (src/python, docs/python.md): Debian's python3, pybind11 and numpy
+# (pybind11-dev python3-pybind11 python3-numpy). /usr/bin/python3 by default: a
+# pyenv python on PATH has no Debian modules.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the bindings are built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+if(Python3_FOUND)
+  set(PYTHON_EXECUTABLE "${Python3_EXECUTABLE}")  # pybind11's own search uses this one
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(_tl_python_default ON)
+else()
+  set(_tl_python_default OFF)
+  message(STATUS "Python bindings off: needs Python 3 with numpy and pybind11 (apt-get install python3-dev "
+                 "pybind11-dev python3-pybind11 python3-numpy); found Python3: ${Python3_FOUND}, pybind11: ${pybind11_FOUND}")
+endif()
+option(TL_PYTHON "Build the Python module tractionlab (src/python); needs pybind11-dev, python3-numpy" ${_tl_python_default})
+if(TL_PYTHON AND NOT (Python3_FOUND AND pybind11_FOUND))
+  message(FATAL_ERROR "TL_PYTHON=ON needs Python 3 with numpy and pybind11 (apt-get install python3-dev pybind11-dev "
+                      "python3-pybind11 python3-numpy), or configure with -DTL_PYTHON=OFF")
+endif()
+
 # Warnings for our own targets only (Debian headers come in as SYSTEM includes).
 add_library(tl_warnings INTERFACE)
 # BUILD_INTERFACE: the installed libraries carry a link-only reference to this
@@ -60,6 +84,9 @@ if(TL_ENABLE_RENDER)
   add_subdirectory(render)
 endif()
 add_subdirectory(src)
+if(TL_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

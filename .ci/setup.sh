@@ -16,6 +16,7 @@ TL_PACKAGES=(
   libosmesa6-dev libfreetype-dev libpng-dev fonts-dejavu-core ffmpeg
   parallel
   slurm-wlm munge
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
 )
 # Extra packages of one script (a space-separated list, e.g. .ci/sanitize.sh's Clang).
 # shellcheck disable=SC2206

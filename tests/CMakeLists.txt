@@ -70,3 +70,26 @@ if(TL_ENABLE_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt
 endif()
 
 add_subdirectory(sweep)
+
+# The Python package (src/python, docs/python.md) with pytest (python3-pytest): one
+# CTest test per file, the package found in the build tree.
+if(TL_PYTHON)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, numpy" RESULT_VARIABLE _tl_no_pytest OUTPUT_QUIET ERROR_QUIET)
+endif()
+file(GLOB TL_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+foreach(t IN LISTS TL_PYTHON_TESTS)
+  get_filename_component(name ${t} NAME_WE)
+  string(REGEX REPLACE "^test_" "" name ${name})
+  if(TL_PYTHON AND _tl_no_pytest EQUAL 0)
+    add_test(NAME python/${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t})
+    set_tests_properties(python/${name} PROPERTIES TIMEOUT 300 LABELS python ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/src/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;TL_CLI=$<TARGET_FILE:tractionlab>;TL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  else()
+    set(_why "the Python bindings are off (TL_PYTHON=OFF: pybind11-dev python3-pybind11 python3-numpy missing)")
+    if(TL_PYTHON)
+      set(_why "pytest or numpy is missing for ${Python3_EXECUTABLE} (apt-get install python3-pytest python3-numpy)")
+    endif()
+    add_test(NAME python/${name} COMMAND sh -c "echo 'skipped: ${_why}'; exit 77")
+    set_tests_properties(python/${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS python)
+  endif()
+endforeach()

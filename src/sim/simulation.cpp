@@ -56,6 +56,11 @@ Simulation::Simulation(const Scenario& sc, std::ostream* csv)
   }
 }
 
+std::unique_ptr<ctrl::WheelController> Simulation::set_controller(std::size_t i, std::unique_ptr<ctrl::WheelController> c) {
+  ctrl_.at(i).swap(c);
+  return c;
+}
+
 void Simulation::write_header() {
   std::string h = "t,x,v";
   const std::size_t n = plant_->state().wheels.size();

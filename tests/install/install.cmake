@@ -3,6 +3,8 @@
 # 2. configure and build tests/install/consumer against it (find_package(tractionlab)), run it
 # 3. the installed CLI: `run --frames` of a short paper run finds the installed
 #    frames module (nothing beside PREFIX/bin/tractionlab) and the font
+# 4. with PYTHON (the bindings built): the package imported from PREFIX/PYDIR alone
+#    (PYTHONPATH), its module file under the prefix, a short run of the paper scenario
 file(REMOVE_RECURSE "${WORK}")
 set(PREFIX "${WORK}/prefix")
 
@@ -55,4 +57,16 @@ if(RENDER)
     message(FATAL_ERROR "installed CLI: ${n} frames in ${WORK}/frames, expected 6\n${out}")
   endif()
   message(STATUS "installed CLI: ${n} frames")
+endif()
+
+if(PYTHON)
+  string(CONCAT code "import tractionlab as tl, sys\n"
+           "assert tl.__file__.startswith(sys.argv[1]), tl.__file__\n"
+           "assert tl._core.__file__.startswith(sys.argv[1]), tl._core.__file__\n"
+           "r = tl.run(tl.load(sys.argv[2], {'sim.duration': 0.5, 'expect': {}}))\n"
+           "assert r.status == 'ok' and len(r['t']) == 501, (r.status, len(r['t']))\n"
+           "print('installed python package:', tl.__file__, r.summary['status'])\n")
+  tl_step("installed Python package" "${CMAKE_COMMAND}" -E env "PYTHONPATH=${PREFIX}/${PYDIR}" PYTHONDONTWRITEBYTECODE=1
+          "${PYTHON}" -c "${code}" "${PREFIX}/${PYDIR}" "${SRC}/scenarios/paper/elhadri-braking.yaml")
+  message(STATUS "${out}")
 endif()

@@ -58,6 +58,9 @@ class Simulation {
   const ctrl::WheelCommand& command(std::size_t i = 0) const { return cmd_[i]; }
   const DriverDemand& demand() const { return demand_; }
   const Scenario& scenario() const { return sc_; }
+  /// Replace wheel i's controller (a user's law: the Python bindings); returns the one
+  /// it replaces. Takes effect at the next control tick; the caller resets the new one.
+  std::unique_ptr<ctrl::WheelController> set_controller(std::size_t i, std::unique_ptr<ctrl::WheelController> c);
 
  private:
   void write_header();
