@@ -51,7 +51,11 @@ if(Python3_FOUND)
   set(PYTHON_EXECUTABLE "${Python3_EXECUTABLE}")  # pybind11's own search uses this one
   find_package(pybind11 CONFIG QUIET)
 endif()
-if(Python3_FOUND AND pybind11_FOUND)
+if(Python3_FOUND AND pybind11_FOUND AND TL_SANITIZE)
+  # An ASan module cannot be loaded into Debian's (uninstrumented) python3.
+  set(_tl_python_default OFF)
+  message(STATUS "Python bindings off: TL_SANITIZE is on (an ASan module cannot load into python3)")
+elseif(Python3_FOUND AND pybind11_FOUND)
   set(_tl_python_default ON)
 else()
   set(_tl_python_default OFF)

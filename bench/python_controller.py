@@ -11,8 +11,11 @@ ways, interleaved (A B C A B C ...) so that the machine's load hits each alike:
             byte-for-byte controller): one Python call + one bound call per tick
   python    a Python callable computing a law in Python (a slip bang-bang), returning
             a float: what a user's controller costs
-Reported: the median wall time of a run, the real-time factor (4 s / wall), and the
-cost of the Python call per tick: (median(python or wrapped) - median(builtin)) / 4000.
+Reported per kind: wall time and CPU time of this process (time.process_time: the
+time the run had the CPU, less sensitive to a loaded machine's preemption), the
+minimum and the median of the repeats, the real-time factor (4 s / time), and the
+cost of the Python call per tick: (time(python or wrapped) - time(builtin)) / 4000,
+from the minima and from the medians. The load average is printed before and after.
 """
 import argparse
 import os
@@ -59,24 +62,28 @@ def main():
     ticks = int(round(sc.duration * sc.control_rate))
     kinds = ["builtin", "wrapped", "python"]
     times = {k: [] for k in kinds}
+    cpu = {k: [] for k in kinds}
     load0 = os.getloadavg()
     for _ in range(a.repeat):
         for k in kinds:
             sim = make(k, sc)
-            t0 = time.perf_counter()
+            c0, t0 = time.process_time(), time.perf_counter()
             sim.run()
             times[k].append(time.perf_counter() - t0)
+            cpu[k].append(time.process_time() - c0)
             assert abs(sim.t - simulated) < 1e-6 or sim.done
     load1 = os.getloadavg()
     print(f"scenario {sc.name}: {simulated} s simulated, {ticks} control ticks at {sc.control_rate:g} Hz, dt {sc.dt} s")
     print(f"load average before {load0[0]:.1f}, after {load1[0]:.1f}; {os.cpu_count()} CPUs; {a.repeat} runs each, interleaved")
-    med = {k: statistics.median(v) for k, v in times.items()}
-    for k in kinds:
-        print(f"  {k:8s} median {med[k] * 1e3:8.2f} ms  min {min(times[k]) * 1e3:8.2f} ms  "
-              f"real-time factor {simulated / med[k]:7.0f}x")
-    for k in ["wrapped", "python"]:
-        print(f"  {k}: {(med[k] - med['builtin']) / ticks * 1e6:.2f} us per control tick over the built-in law")
-
+    for label, d in [("wall", times), ("cpu", cpu)]:
+        lo = {k: min(v) for k, v in d.items()}
+        med = {k: statistics.median(v) for k, v in d.items()}
+        for k in kinds:
+            print(f"  {label:4s} {k:8s} min {lo[k] * 1e3:8.2f} ms ({simulated / lo[k]:6.0f}x real time)  "
+                  f"median {med[k] * 1e3:8.2f} ms ({simulated / med[k]:6.0f}x)")
+        for k in ["wrapped", "python"]:
+            print(f"  {label:4s} {k}: {(lo[k] - lo['builtin']) / ticks * 1e6:.2f} us per control tick over the built-in "
+                  f"law (minima), {(med[k] - med['builtin']) / ticks * 1e6:.2f} us (medians)")
 
 if __name__ == "__main__":
     main()

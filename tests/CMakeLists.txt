@@ -85,7 +85,7 @@ foreach(t IN LISTS TL_PYTHON_TESTS)
     set_tests_properties(python/${name} PROPERTIES TIMEOUT 300 LABELS python ENVIRONMENT
       "PYTHONPATH=${PROJECT_BINARY_DIR}/src/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;TL_CLI=$<TARGET_FILE:tractionlab>;TL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   else()
-    set(_why "the Python bindings are off (TL_PYTHON=OFF: pybind11-dev python3-pybind11 python3-numpy missing)")
+    set(_why "the Python bindings are off (TL_PYTHON=OFF: pybind11-dev python3-pybind11 python3-numpy missing, or TL_SANITIZE)")
     if(TL_PYTHON)
       set(_why "pytest or numpy is missing for ${Python3_EXECUTABLE} (apt-get install python3-pytest python3-numpy)")
     endif()

@@ -169,3 +169,35 @@ def test_dict_command(paper):
     c = sim.command(0)
     assert c.brake_torque == 100.0 and c.slip_ref == 0.1 and c.phase == tl.Phase.Braking
     assert list(sim.series()["w0_slip_ref"]) == [0.0, 0.1, 0.1, 0.1]
+
+
+class SlipPI:
+    """docs/python.md's example law, as printed there."""
+
+    def __init__(self, s_ref=0.15, kp=8000.0, ki=2e5):
+        self.s_ref, self.kp, self.ki = s_ref, kp, ki
+
+    def reset(self):
+        self.torque_i = 0.0
+
+    def update(self, m):
+        s = (m.v - m.wheel_speed) / max(m.v, m.wheel_speed, 0.01)
+        e = self.s_ref - s
+        self.torque_i = min(max(self.torque_i + self.ki * e * m.dt, 0.0), m.brake_demand)
+        torque = min(max(self.torque_i + self.kp * e, 0.0), m.brake_demand)
+        return tl.Command(brake_torque=torque, drive_torque=m.drive_demand, phase=tl.Phase.Braking, slip_ref=self.s_ref)
+
+
+def test_the_docs_pi_law(paper):
+    """A Python law does what it says: the driver's torque would lock the wheel by 1.4 s
+    (ABS off); the PI law keeps it rolling, its slip median at the 0.15 reference while
+    the driver brakes (the friction changes at 2.0 s and 2.8 s)."""
+    sim = tl.Simulation(tl.load(paper))
+    sim.set_controller(SlipPI(), wheel=0)
+    sim.run()
+    r = sim.result()
+    t, s = r["t"], r["w0_slip"]
+    w = (t > 1.6) & (t < 3.5)
+    assert r.summary["wheel_lock_time_s"] == 0
+    assert abs(np.median(s[w]) - 0.15) < 0.005 and s[w].max() < 0.3
+    assert np.all(r["w0_brake_torque"] <= r["w0_brake_demand"] + 1e-9)
