@@ -74,7 +74,8 @@ def test_full_brake_locks_and_stops():
         if term or trunc:
             break
     assert term and not trunc
-    assert locked > 100 and obs[0] == pytest.approx(1.0, abs=0.02) or locked > 100
+    assert locked > 100  # ticks with the lock penalty
+    assert obs[0] == pytest.approx(1.0, abs=0.02)  # s = (v - 0) / v: the wheel stands still
     # A locked wheel on mu ~ 0.8-1 decelerates the wheel's 400 kg at roughly mu_slide g:
     # 10-12 m/s stop in 1-3 s.
     assert 1.0 < info["t"] < 3.0
