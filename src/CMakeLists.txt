@@ -31,6 +31,7 @@ add_library(tl_core
   sim/driver.cpp
   sim/metrics.cpp
   sim/metric_table.cpp
+  sim/sensors.cpp
   sim/simulation.cpp
   io/atomic_file.cpp
   io/format.cpp

@@ -38,6 +38,10 @@ void BulletCar::apply_forces(std::span<const WheelActuation> act, double steer, 
     const btVector3 v_hp = vel_c + omega_c.cross(hp - tc.getOrigin());
     w.z_rel_rate = (w.body->getLinearVelocity() - v_hp).dot(zc);
   }
+  // The chassis' share of each corner (suspension force, its moment, the brake and
+  // drive reactions), summed axle by axle, left + right, so that a mirrored car gets
+  // the mirrored sum bit for bit (a + b = b + a; (a + b) + c is not (a + c) + b).
+  btVector3 f_corner[4], t_corner[4];
   for (std::size_t i = 0; i < 4; ++i) {
     CarWheel& w = w_[i];
     const CarWheel& other = w_[i ^ 1U];  // the same axle's other wheel
@@ -58,7 +62,8 @@ void BulletCar::apply_forces(std::span<const WheelActuation> act, double steer, 
     const double f_susp = w.static_load + sp.stiffness * w.z_rel + sp.damping * w.z_rel_rate +
                           sp.anti_roll * (w.z_rel - other.z_rel);
     const btVector3 hp = tc * w.hardpoint;
-    chassis_->applyForce(zc * f_susp, hp - tc.getOrigin());
+    f_corner[i] = zc * f_susp;
+    t_corner[i] = (hp - tc.getOrigin()).cross(f_corner[i]);
     w.body->applyCentralForce(-zc * f_susp);
 
     // Contact: ray from the hub along -z of the chassis onto the road.
@@ -166,7 +171,7 @@ void BulletCar::apply_forces(std::span<const WheelActuation> act, double steer, 
     w.contact.wheel_held = cap_brake > 0.0 && std::abs(hold) <= cap_brake;
     const double axle_torque = drive - tp_.viscous * omega_rel - r * f_rr + brake;
     w.body->applyTorque(a_axle * axle_torque);
-    chassis_->applyTorque(-a_axle * (drive - tp_.viscous * omega_rel + brake));
+    t_corner[i] += -a_axle * (drive - tp_.viscous * omega_rel + brake);
 
     WheelState& ws = s_.wheels[i];
     ws.fx = fx;
@@ -179,6 +184,8 @@ void BulletCar::apply_forces(std::span<const WheelActuation> act, double steer, 
     ws.slip_angle = alpha;
     ws.steer = w.steer;
   }
+  chassis_->applyCentralForce((f_corner[0] + f_corner[1]) + (f_corner[2] + f_corner[3]));
+  chassis_->applyTorque((t_corner[0] + t_corner[1]) + (t_corner[2] + t_corner[3]));
   // Drag on the chassis, against its velocity along its heading.
   const btVector3 xc = axis(tc, 0);
   const double v_fwd = vel_c.dot(xc);
@@ -196,7 +203,9 @@ void BulletCar::read_state(double dt) {
   const btVector3 omega_c = chassis_->getAngularVelocity();
   // Whole-car CG position from the bodies.
   btVector3 cg = chassis_->getCenterOfMassPosition() * chassis_->getMass();
-  for (const auto& w : w_) cg += w.body->getCenterOfMassPosition() * wheel_mass_;
+  // Left + right first, axle by axle: a mirrored car has the mirrored CG bit for bit.
+  cg += ((w_[0].body->getCenterOfMassPosition() + w_[1].body->getCenterOfMassPosition()) +
+         (w_[2].body->getCenterOfMassPosition() + w_[3].body->getCenterOfMassPosition())) * wheel_mass_;
   cg /= mass_;
   s_.x = cg.x();
   s_.y = cg.y();

@@ -125,6 +125,9 @@ BulletCar::BulletCar(const Scenario& sc, CarWorldContext* shared, double y_offse
     world_.addRigidBody(body, kGroupCar, 0);  // no contacts: tires are force elements
   }
   for (auto& w : w_) world_.addConstraint(w.joint, true);
+  // Left and right twins: the solver keeps a mirrored car mirrored (car_world.hpp).
+  ctx_->solver.add_twin(w_[0].joint, w_[1].joint);
+  ctx_->solver.add_twin(w_[2].joint, w_[3].joint);
 
   s_.wheels.resize(4);
   for (std::size_t i = 0; i < 4; ++i) {
@@ -137,6 +140,8 @@ BulletCar::BulletCar(const Scenario& sc, CarWorldContext* shared, double y_offse
 }
 
 BulletCar::~BulletCar() {
+  ctx_->solver.remove_twin(w_[0].joint);
+  ctx_->solver.remove_twin(w_[2].joint);
   for (auto& w : w_) world_.removeConstraint(w.joint);
   for (auto& w : w_) world_.removeRigidBody(w.body.get());
   world_.removeRigidBody(chassis_.get());

@@ -4,7 +4,9 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace tl::car_detail {
@@ -92,6 +94,19 @@ class WheelJoint final : public btTypedConstraint {
 
 // The solver, recording what the island manager hands it while recording (the
 // world's first step): the bodies and joints of each call, in that order.
+//
+// Mirror symmetry: a sequential-impulse (Gauss-Seidel) sweep is not symmetric under
+// left-right mirroring: the front-left joint's rows see the chassis before the
+// front-right's impulses, the front-right's see it after the front-left's, so a
+// symmetric car on a symmetric road leaves the solver with left and right a few ulp
+// to 1e-10 apart, and the control laws amplify that (docs/sensors.md, "Mirror
+// symmetry"). With each car's left/right joint pairs registered, a group is solved
+// twice from the same velocities, in its order and in the mirrored order (every
+// left joint swapped with its right twin), and the bodies get the mean of the two
+// results. The mirror image of the first sweep is exactly the second sweep of the
+// mirrored car (the same operations on mirrored numbers), and a + b = b + a, so the
+// mean is exactly mirror-equivariant: a mirrored car gets the mirrored velocities bit
+// for bit, a symmetric car stays symmetric bit for bit.
 class IslandRecorder final : public btSequentialImpulseConstraintSolver {
  public:
   struct Island {
@@ -105,12 +120,60 @@ class IslandRecorder final : public btSequentialImpulseConstraintSolver {
       islands_.push_back({{bodies, bodies + n_bodies}, {joints, joints + n_joints}});
       contacts_ += n_manifolds;
     }
-    return btSequentialImpulseConstraintSolver::solveGroup(bodies, n_bodies, manifolds, n_manifolds, joints, n_joints,
-                                                           info, draw, dispatcher);
+    if (twin_.empty() || n_manifolds != 0 || n_joints == 0)
+      return btSequentialImpulseConstraintSolver::solveGroup(bodies, n_bodies, manifolds, n_manifolds, joints, n_joints,
+                                                             info, draw, dispatcher);
+    // The mirrored order; a joint without a twin keeps its place.
+    mirrored_.assign(joints, joints + n_joints);
+    bool any = false;
+    for (auto& j : mirrored_)
+      for (const auto& [a, b] : twin_)
+        if (j == a || j == b) {
+          j = j == a ? b : a;
+          any = true;
+          break;
+        }
+    if (!any)
+      return btSequentialImpulseConstraintSolver::solveGroup(bodies, n_bodies, manifolds, n_manifolds, joints, n_joints,
+                                                             info, draw, dispatcher);
+    const auto n = static_cast<std::size_t>(n_bodies);
+    saved_.resize(2 * n);
+    first_.resize(2 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      if (btRigidBody* b = btRigidBody::upcast(bodies[i])) {
+        saved_[2 * i] = b->getLinearVelocity();
+        saved_[2 * i + 1] = b->getAngularVelocity();
+      }
+    btSequentialImpulseConstraintSolver::solveGroup(bodies, n_bodies, manifolds, n_manifolds, joints, n_joints, info, draw, dispatcher);
+    for (std::size_t i = 0; i < n; ++i)
+      if (btRigidBody* b = btRigidBody::upcast(bodies[i])) {
+        first_[2 * i] = b->getLinearVelocity();
+        first_[2 * i + 1] = b->getAngularVelocity();
+        b->setLinearVelocity(saved_[2 * i]);
+        b->setAngularVelocity(saved_[2 * i + 1]);
+      }
+    const btScalar r = btSequentialImpulseConstraintSolver::solveGroup(bodies, n_bodies, manifolds, n_manifolds, mirrored_.data(),
+                                                                       n_joints, info, draw, dispatcher);
+    for (std::size_t i = 0; i < n; ++i)
+      if (btRigidBody* b = btRigidBody::upcast(bodies[i])) {
+        b->setLinearVelocity((first_[2 * i] + b->getLinearVelocity()) * btScalar(0.5));
+        b->setAngularVelocity((first_[2 * i + 1] + b->getAngularVelocity()) * btScalar(0.5));
+      }
+    return r;
+  }
+  /// Register a left joint and its mirror twin (the same axle's right joint).
+  void add_twin(btTypedConstraint* left, btTypedConstraint* right) { twin_.push_back({left, right}); }
+  void remove_twin(btTypedConstraint* left) {
+    twin_.erase(std::remove_if(twin_.begin(), twin_.end(), [&](const auto& p) { return p.first == left; }), twin_.end());
   }
   bool recording_ = false;
   int contacts_ = 0;
   std::vector<Island> islands_;
+
+ private:
+  std::vector<std::pair<btTypedConstraint*, btTypedConstraint*>> twin_;
+  std::vector<btTypedConstraint*> mirrored_;
+  std::vector<btVector3> saved_, first_;
 };
 
 // The cars' world, lean after its first step, as the quarter car's (bullet_quarter_car.cpp):

@@ -129,15 +129,19 @@ void read_controller(const Reader& r, const YAML::Node& c, Scenario& sc) {
       cs.type = find_named(controller_names(), r.choice(top ? r.required(n, P, "type") : n["type"], P + ".type", type_names))->value;
     FieldReader fr(r, model);
     std::vector<std::string> extra;
-    if (top) extra = {"rate", "front", "rear"};
+    if (top) extra = {"rate", "delay", "front", "rear"};
     fr.read_section(n, P, [&] { describe(fr, cs); }, extra);
     if (top && n["rate"]) cs.rate = r.positive(n["rate"], P + ".rate");
+    if (top && n["delay"]) cs.delay = r.nonneg(n["delay"], P + ".delay");
   };
   parse(c, "controller", sc.controller, true);
   sc.controller_rear = sc.controller;
   if ((c["front"] || c["rear"]) && !sc.car())
     r.fail(c["front"] ? c["front"] : c["rear"], "controller.front", "per-axle controllers (controller.front, controller.rear) need vehicle.model: car");
-  for (ControllerSpec* cs : {&sc.controller, &sc.controller_rear}) cs->rate = sc.controller.rate;
+  for (ControllerSpec* cs : {&sc.controller, &sc.controller_rear}) {
+    cs->rate = sc.controller.rate;
+    cs->delay = sc.controller.delay;
+  }
   if (c["front"]) parse(c["front"], "controller.front", sc.controller, false);
   if (c["rear"]) parse(c["rear"], "controller.rear", sc.controller_rear, false);
 }
@@ -347,6 +351,11 @@ Scenario load_scenario_text(const std::string& text, const std::string& file, co
 
   if (root["controller"]) read_controller(r, root["controller"], sc);
   else sc.controller_rear = sc.controller;
+
+  if (root["sensors"]) {
+    fr.read_section(root["sensors"], "sensors", [&] { describe(fr, sc.sensors); });
+    sc.sensors.enabled = true;
+  }
 
   const YAML::Node s = r.required(root, "", "sim");
   fr.read_section(s, "sim", [&] { describe(fr, sc.sim); });

@@ -144,6 +144,20 @@ void check_timing(const Reader& r, const YAML::Node& root, const Scenario& sc) {
            "'controller.rate' must make the control period a whole number of physics steps (1 / (rate * dt) = " + std::to_string(ratio) + ")");
   if (!within(ratio))
     r.fail(rn ? rn : s, "controller.rate", "'controller.rate' is too low: its control period is longer than the run (expected at least 1 / sim.duration)");
+  // Delays and the counting window: whole physics steps (0 allowed for a delay).
+  {
+    const SensorSpec& ss = sc.sensors;
+    const std::pair<const char*, double> periods[] = {
+        {"controller.delay", sc.controller.delay},       {"sensors.wheel.delay", ss.wheel.delay},
+        {"sensors.wheel.window", ss.wheel.window},       {"sensors.accel.delay", ss.accel.delay},
+        {"sensors.lateral.delay", ss.lateral.delay},     {"sensors.yaw_rate.delay", ss.yaw_rate.delay}};
+    for (const auto& [key, value] : periods) {
+      const double q = value / sim.dt;
+      if (std::abs(q - std::round(q)) <= 1e-6 && q <= 1e9) continue;
+      const YAML::Node kn = node_at(root, key);
+      r.fail(kn ? kn : s, key, "'" + std::string(key) + "' must be a whole number of physics steps (" + key + " / sim.dt = " + std::to_string(q) + ")");
+    }
+  }
   if (sim.output_rate) {
     const double q = 1.0 / (*sim.output_rate * sim.dt);
     if (!whole(q)) r.fail(s["output_rate"], "sim.output_rate", "'sim.output_rate' must make the output period a whole number of physics steps");

@@ -181,6 +181,7 @@ std::vector<FieldRow> schema_rows() {
       c.section("controller", "", [&] {
         describe(c, cs);
         c.positive("rate", cs.rate, "Hz", "control ticks per second (a whole number of physics steps apart)");
+        c.nonneg("delay", cs.delay, "s", "ECU computation delay: each command acts this long after its tick and holds until the next one acts (a whole number of physics steps)");
         c.custom("front", "mapping", "", "", "car: the front axle's controller (any key above; type may change)");
         c.custom("rear", "mapping", "", "", "car: the rear axle's controller");
       });

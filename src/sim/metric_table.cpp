@@ -70,6 +70,12 @@ const MetricRow kMetrics[] = {
      "largest abs(x - x_0) over the same window, x_0 at its start"},
     {"rest_fx_sign_changes", "1",
      "sign changes of a wheel's F_x (counting only abs(F_x) > 1 N) over the same window, the largest over the wheels (chatter); null when the window is empty"},
+    {"vref_max_error", "1",
+     "with a `sensors:` section only (else null): the largest abs(v_ref - v) / v while the true forward speed v is above 5 km/h, v_ref the ECU's reference-speed estimate (docs/sensors.md)"},
+    {"vref_rms_error", "1",
+     "sqrt(sum ((v_ref - v) / v)^2 dt / sum dt) over the same steps (v above 5 km/h); null without a `sensors:` section"},
+    {"vref_max_error_mps", "m/s",
+     "the largest abs(v_ref - v) over the same steps; null without a `sensors:` section"},
 };
 
 }  // namespace

@@ -6,6 +6,7 @@
 namespace tl {
 namespace {
 constexpr double kFxChatter = 1.0;   // N: sign changes of F_x above this count as chatter
+constexpr double kVrefMinSpeed = 5.0 / 3.6;  // m/s: the reference-speed error is measured above 5 km/h
 constexpr int kMaxWheels = 4;
 }  // namespace
 
@@ -115,6 +116,17 @@ void MetricAccumulator::add(const MetricSample& s) {
     }
   }
   if (any_active) active_time_ += s.dt;
+  if (s.has_v_ref) {
+    has_v_ref_ = true;
+    if (s.v_forward > kVrefMinSpeed) {
+      const double e = s.v_ref - s.v_forward;
+      const double rel = std::abs(e) / s.v_forward;
+      vref_max_rel_ = std::max(vref_max_rel_, rel);
+      vref_max_abs_ = std::max(vref_max_abs_, std::abs(e));
+      vref_err2_ += rel * rel * s.dt;
+      vref_time_ += s.dt;
+    }
+  }
   for (const WheelSample& ws : s.wheels) max_drift_ = std::max(max_drift_, ws.joint_drift);
   if (stop_time_ && s.t >= *stop_time_ + rest_settle_) {
     if (!rest_seen_) rest_x0_ = s.x;
@@ -184,6 +196,11 @@ MetricValues MetricAccumulator::values() const {
     m["rest_creep_m"] = rest_creep_;
   }
   if (rest_seen_) m["rest_fx_sign_changes"] = changes;
+  if (has_v_ref_ && vref_time_ > 0.0) {
+    m["vref_max_error"] = vref_max_rel_;
+    m["vref_rms_error"] = std::sqrt(vref_err2_ / vref_time_);
+    m["vref_max_error_mps"] = vref_max_abs_;
+  }
   return m;
 }
 

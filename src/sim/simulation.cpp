@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "tractionlab/plant/quarter_car.hpp"
 #include "tractionlab/scenario/registry.hpp"
 
 namespace tl {
@@ -49,6 +50,10 @@ Simulation::Simulation(const Scenario& sc, std::ostream* csv)
     cmd_[i].brake_torque = demand_.wheels[i].brake;
     cmd_[i].drive_torque = demand_.wheels[i].drive;
   }
+  computed_ = cmd_;
+  delay_steps_ = std::lround(sc.controller.delay / sc.sim.dt);
+  if (sc.sensors.enabled)
+    sensors_ = std::make_unique<SensorChain>(sc.sensors, plant_->state(), sc.vehicle.wheel_radius, sc.sim.dt, car_);
   if (csv_) {
     write_header();
     writer_ = std::make_unique<CsvRowWriter>(*csv_, columns_);
@@ -66,6 +71,12 @@ void Simulation::write_header() {
     h += ",y,yaw,yaw_rate,ax,ay,steer,z,pitch,roll";
     for (std::size_t i = 0; i < n; ++i)
       for (const char* c : kCarWheelColumns) h += ",w" + std::to_string(i) + "_" + c;
+  }
+  if (sensors_) {
+    // The ECU's view (docs/sensors.md): only with a sensors: section.
+    h += ",v_ref,ax_sensed";
+    if (car_) h += ",ay_sensed,yaw_rate_sensed";
+    for (std::size_t i = 0; i < n; ++i) h += ",w" + std::to_string(i) + "_speed_sensed,w" + std::to_string(i) + "_slip_sensed";
   }
   *csv_ << h << '\n';
   columns_ = static_cast<std::size_t>(std::count(h.begin(), h.end(), ',')) + 1;
@@ -119,6 +130,19 @@ void Simulation::write_row() {
       col(w.steer);
     }
   }
+  if (sensors_) {
+    const SensorChain& se = *sensors_;
+    col(se.v_ref());
+    col(se.ax());
+    if (car_) {
+      col(se.ay());
+      col(se.yaw_rate());
+    }
+    for (std::size_t i = 0; i < s.wheels.size(); ++i) {
+      col(se.wheel_speed(i));
+      col(kinematic_slip(se.v_ref(), se.wheel_speed(i)));
+    }
+  }
   assert(k == columns_);
   writer_->commit();
 }
@@ -132,6 +156,17 @@ void Simulation::step() {
   // Driver, then sense and control (every control tick; the command holds in between).
   driver_.demand(t, s, dt, demand_);
   if (step_ % control_every_ == 0) {
+    const double dt_control = dt * static_cast<double>(control_every_);
+    if (sensors_) {
+      // The ECU's own state and the brake-light switch say whether the wheels may be slipping.
+      bool braking = demand_.braking, traction = false;
+      for (const ctrl::WheelCommand& c : delay_steps_ == 0 ? cmd_ : computed_) {
+        braking = braking || c.phase == ctrl::Phase::Braking;
+        traction = traction || c.phase == ctrl::Phase::Traction;
+      }
+      sensors_->control_tick(braking, traction, dt_control);
+    }
+    std::vector<ctrl::WheelCommand>& out = delay_steps_ == 0 ? cmd_ : computed_;
     for (std::size_t i = 0; i < n; ++i) {
       ctrl::WheelMeasurement m;
       m.t = t;
@@ -140,8 +175,22 @@ void Simulation::step() {
       m.brake_demand = demand_.wheels[i].brake;
       m.drive_demand = demand_.wheels[i].drive;
       m.wheel = static_cast<int>(i);
-      cmd_[i] = ctrl_[i]->update(m, dt * static_cast<double>(control_every_));
+      if (sensors_) {
+        m.v = sensors_->v_ref();
+        m.wheel_speed = sensors_->wheel_speed(i);
+        m.v_estimated = true;
+        m.ax = sensors_->ax();
+        m.ay = sensors_->ay();
+        m.yaw_rate = sensors_->yaw_rate();
+      }
+      out[i] = ctrl_[i]->update(m, dt_control);
     }
+    if (delay_steps_ > 0) pending_.push_back({step_ + delay_steps_, computed_});
+  }
+  // ECU delay: a command acts delay_steps_ after its tick and holds until the next one acts.
+  while (!pending_.empty() && pending_.front().step <= step_) {
+    cmd_ = pending_.front().cmd;
+    pending_.pop_front();
   }
   for (std::size_t i = 0; i < n; ++i) {
     const ctrl::WheelCommand& c = cmd_[i];
@@ -197,6 +246,12 @@ void Simulation::step() {
   sample_.yaw_rate = ns.yaw_rate;
   sample_.braking = demand_.braking;
   sample_.path_error = driver_.path_error(ns);
+  if (sensors_) {
+    sensors_->sample(ns);
+    sample_.has_v_ref = true;
+    sample_.v_ref = sensors_->v_ref();
+    sample_.v_forward = ns.v;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     WheelSample& w = sample_.wheels[i];
     w.wheel_speed = ns.wheels[i].speed;

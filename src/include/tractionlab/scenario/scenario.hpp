@@ -19,6 +19,7 @@
 #include "tractionlab/scenario/choices.hpp"
 #include "tractionlab/scenario/road.hpp"
 #include "tractionlab/scenario/schedule.hpp"
+#include "tractionlab/scenario/sensor_spec.hpp"
 #include "tractionlab/scenario/tire_spec.hpp"
 #include "tractionlab/scenario/vehicle_spec.hpp"
 
@@ -76,6 +77,7 @@ struct ControllerSpec {
   ctrl::RuleBasedAbsParams rule_based{};
   ctrl::AdaptiveSmcParams smc{};    ///< its model is filled from the vehicle and tire
   double rate = 1000.0;             ///< control ticks per second, Hz
+  double delay = 0.0;               ///< ECU computation delay: a command acts this long after its tick, s (whole physics steps)
   TcsActuator tcs_actuator = TcsActuator::Brake;  ///< car: brake (TCS brakes the spinning wheel) | engine (TCS cuts the engine torque)
 };
 
@@ -203,6 +205,7 @@ struct Scenario {
   DriverSpec driver;
   ControllerSpec controller;          ///< the quarter car's wheel; the car's front axle
   ControllerSpec controller_rear;     ///< the car's rear axle (controller.rear overrides; else = controller)
+  SensorSpec sensors;                 ///< what the ECU senses (absent: ideal sensing)
   SimSpec sim;
   MetricsSpec metrics;
   RenderSpec render;
@@ -229,6 +232,7 @@ void describe(V& v, Scenario& sc) {
   v.req(kBothModels).custom("initial", "mapping", "", "", "initial state: {speed: m/s} or {speed_kmh: km/h}");
   v.req(kBothModels).section("driver", "the driver's demands", [&] { describe(v, sc.driver); });
   v.custom("controller", "mapping", "", "{type: none}", "the law on every wheel; the car: per-axle overrides front, rear");
+  v.section("sensors", "wheel-speed and inertial sensors, the reference-speed estimator (docs/sensors.md; absent: ideal)", [&] { describe(v, sc.sensors); });
   v.req(kBothModels).section("sim", "plant, step, duration, stop", [&] { describe(v, sc.sim); });
   v.section("metrics", "settings of the metrics", [&] { describe(v, sc.metrics); });
   v.section("render", "frames and video (docs/rendering.md)", [&] { describe(v, sc.render); });

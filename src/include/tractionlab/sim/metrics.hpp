@@ -53,6 +53,9 @@ struct MetricSample {
   bool braking = false;      ///< the driver asks for braking
   double path_error = 0.0;   ///< distance from the closed-loop driver's path (line or circle), m; NaN without one
   std::vector<WheelSample> wheels;
+  bool has_v_ref = false;    ///< a sensors: section: the ECU estimates the speed
+  double v_ref = 0.0;        ///< the ECU's reference-speed estimate, m/s
+  double v_forward = 0.0;    ///< the true forward speed it estimates (along the heading), m/s
 };
 
 class MetricAccumulator {
@@ -97,6 +100,8 @@ class MetricAccumulator {
   bool has_path_ = false;
   double max_drift_ = 0.0;
   double rest_settle_ = 0.5;  // s after the stop before the at-rest metrics start
+  bool has_v_ref_ = false;
+  double vref_max_rel_ = 0.0, vref_max_abs_ = 0.0, vref_err2_ = 0.0, vref_time_ = 0.0;
 };
 
 }  // namespace tl

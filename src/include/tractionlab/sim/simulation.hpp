@@ -3,6 +3,7 @@
 // element, apply, integrate (inside Plant::step), log and accumulate metrics.
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -13,6 +14,7 @@
 #include "tractionlab/controllers/controller.hpp"
 #include "tractionlab/sim/driver.hpp"
 #include "tractionlab/sim/metrics.hpp"
+#include "tractionlab/sim/sensors.hpp"
 #include "tractionlab/plant/plant.hpp"
 #include "tractionlab/scenario/scenario.hpp"
 
@@ -58,6 +60,8 @@ class Simulation {
   const ctrl::WheelCommand& command(std::size_t i = 0) const { return cmd_[i]; }
   const DriverDemand& demand() const { return demand_; }
   const Scenario& scenario() const { return sc_; }
+  /// The ECU's sensors and estimator (null with ideal sensing).
+  const SensorChain* sensors() const { return sensors_.get(); }
 
  private:
   void write_header();
@@ -84,6 +88,15 @@ class Simulation {
   RunStatus status_ = RunStatus::Ok;
   std::string message_;
   std::unique_ptr<CsvRowWriter> writer_;
+  // The signal chain (sensors: section) and the ECU's computation delay.
+  std::unique_ptr<SensorChain> sensors_;
+  std::vector<ctrl::WheelCommand> computed_;  // the latest commands computed (act after delay_steps_)
+  struct Pending {
+    long step;  // the physics step from which they act
+    std::vector<ctrl::WheelCommand> cmd;
+  };
+  std::deque<Pending> pending_;
+  long delay_steps_ = 0;
   std::size_t columns_ = 0;
 };
 

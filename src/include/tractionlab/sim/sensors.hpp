@@ -1,0 +1,140 @@
+// The ECU's view of the plant (scenario `sensors:`, docs/sensors.md): toothed-ring
+// wheel-speed sensors (period or count), the body's accelerometers and yaw-rate gyro
+// (noise, bias, delay; they see gravity through pitch, roll and grade), and the
+// vehicle reference-speed estimator (select-high with slope limits, or a fusion
+// with the accelerometer). Every random source is a seeded stream of its own:
+// the same scenario gives the same bytes.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "tractionlab/plant/plant.hpp"
+#include "tractionlab/scenario/sensor_spec.hpp"
+
+namespace tl {
+
+/// A small portable generator (SplitMix64 seeding xoshiro256**) and Box-Muller
+/// normals: the same numbers on every compiler and standard library.
+class Rng {
+ public:
+  Rng() : Rng(0) {}
+  explicit Rng(std::uint64_t seed);
+  std::uint64_t next();
+  double uniform();  ///< in (0, 1)
+  double normal();   ///< zero mean, unit variance
+
+ private:
+  std::uint64_t s_[4]{};
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+/// The seed of stream `stream` of a run seeded `seed` (SplitMix64 of both).
+std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t stream);
+
+/// One toothed ring and its ECU input. Fed the wheel's unwrapped spin angle once a
+/// physics step; edge times are interpolated linearly in the step.
+class ToothedRing {
+ public:
+  /// radius: the ECU's tire radius (m); dt: the physics step (s).
+  ToothedRing(const WheelSensorSpec& spec, double radius, double dt, std::uint64_t seed);
+  /// The state at the start (t0, angle, spin rate): the ring has been turning at omega0.
+  void start(double t0, double angle, double omega0);
+  /// The angle at time t (the end of a physics step).
+  void sample(double t, double angle);
+  /// The latest reading (after the delay), m/s, >= 0.
+  double speed() const { return out_; }
+  /// The reading the ring gives now without its delay line (tests).
+  double raw() const { return raw_; }
+  /// Edges seen so far (tests).
+  long edges() const { return edges_; }
+
+ private:
+  double reading(double omega_m);
+  WheelSensorSpec spec_;
+  double pitch_;      // rad between edges
+  double radius_;     // m
+  double dt_;
+  long window_steps_ = 1, delay_steps_ = 0;
+  Rng rng_;
+  double t_prev_ = 0.0, angle_prev_ = 0.0;
+  long index_ = 0;               // floor(angle / pitch)
+  bool have_edge_ = false;
+  double t_edge_ = 0.0;          // time of the last edge (on the timer), s
+  double period_ = 0.0;          // last measured period, s
+  long count_ = 0, steps_ = 0;   // count: edges and steps in the window
+  long edges_ = 0;
+  double raw_ = 0.0, filtered_ = 0.0, out_ = 0.0;
+  double filter_gain_ = 1.0;     // the ECU's low-pass, per physics step
+  std::deque<double> line_;      // delay line, one value a physics step
+};
+
+/// One inertial channel: the true signal through a delay line, then bias and noise at each reading.
+class InertialChannel {
+ public:
+  InertialChannel(const InertialChannelSpec& spec, double dt, std::uint64_t seed, double sign);
+  void sample(double truth);
+  /// The ECU's reading now (draws the noise).
+  double read();
+
+ private:
+  InertialChannelSpec spec_;
+  long delay_steps_ = 0;
+  Rng rng_;
+  double sign_;
+  std::deque<double> line_;
+  double out_ = 0.0;
+};
+
+/// The reference-speed estimator (runs on control ticks).
+class SpeedEstimatorState {
+ public:
+  explicit SpeedEstimatorState(const EstimatorSpec& spec) : spec_(spec) {}
+  /// wheels: the sensed wheel speeds (m/s); ax: the sensed longitudinal acceleration (m/s^2);
+  /// braking / traction: a law regulates some wheel in braking / traction now (the ECU's own state).
+  double update(const std::vector<double>& wheels, double ax, bool braking, bool traction, double dt);
+  double value() const { return v_; }
+  double bias() const { return b_; }
+
+ private:
+  EstimatorSpec spec_;
+  bool started_ = false;
+  double v_ = 0.0, b_ = 0.0;
+};
+
+/// Specific force a body-fixed accelerometer reads, m/s^2: the body's acceleration
+/// minus gravity, along the chassis x (forward) and y (left) axes. q: chassis
+/// quaternion w, x, y, z (world z up); a_x, a_y: the body's kinematic acceleration
+/// in the chassis frame.
+void specific_force(const std::array<double, 4>& q, double a_x, double a_y, double g, double& f_x, double& f_y);
+
+/// Everything the ECU senses, for one vehicle.
+class SensorChain {
+ public:
+  SensorChain(const SensorSpec& spec, const PlantState& s0, double wheel_radius, double dt, bool car);
+  /// Once a physics step, with the state at its end (t > previous).
+  void sample(const PlantState& s);
+  /// On a control tick: read the inertial sensors and run the estimator.
+  void control_tick(bool braking, bool traction, double dt_control);
+
+  double wheel_speed(std::size_t i) const { return wheel_speed_[i]; }
+  double v_ref() const { return est_.value(); }
+  double ax() const { return ax_; }
+  double ay() const { return ay_; }
+  double yaw_rate() const { return yaw_rate_; }
+
+ private:
+  void sample_inertial(const PlantState& s);
+  static constexpr double kGravity = 9.81;
+  bool car_;
+  std::vector<ToothedRing> rings_;
+  InertialChannel ax_ch_, ay_ch_, yaw_ch_;
+  SpeedEstimatorState est_;
+  std::vector<double> wheel_speed_;
+  double ax_ = 0.0, ay_ = 0.0, yaw_rate_ = 0.0;
+};
+
+}  // namespace tl

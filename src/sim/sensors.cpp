@@ -1,0 +1,264 @@
+#include "tractionlab/sim/sensors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace tl {
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t& x) {
+  std::uint64_t z = (x += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+
+long whole_steps(double period, double dt) { return std::max(0L, std::lround(period / dt)); }
+
+// Random streams: one per wheel ring, one per inertial channel.
+constexpr std::uint64_t kStreamAx = 16, kStreamAy = 17, kStreamYaw = 18;
+
+}  // namespace
+
+Rng::Rng(std::uint64_t seed) {
+  std::uint64_t x = seed;
+  for (auto& s : s_) s = splitmix64(x);
+}
+
+std::uint64_t Rng::next() {
+  const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+  const std::uint64_t t = s_[1] << 17;
+  s_[2] ^= s_[0];
+  s_[3] ^= s_[1];
+  s_[1] ^= s_[2];
+  s_[0] ^= s_[3];
+  s_[2] ^= t;
+  s_[3] = rotl(s_[3], 45);
+  return result;
+}
+
+double Rng::uniform() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
+
+double Rng::normal() {
+  if (has_spare_) {
+    has_spare_ = false;
+    return spare_;
+  }
+  const double u1 = uniform(), u2 = uniform();
+  const double rad = std::sqrt(-2.0 * std::log(u1));
+  const double a = 2.0 * std::numbers::pi * u2;
+  spare_ = rad * std::sin(a);
+  has_spare_ = true;
+  return rad * std::cos(a);
+}
+
+std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t x = seed * 0x100000001B3ULL + stream;
+  splitmix64(x);
+  return splitmix64(x);
+}
+
+// ---------------------------------------------------------------- wheel ring
+
+ToothedRing::ToothedRing(const WheelSensorSpec& spec, double radius, double dt, std::uint64_t seed)
+    : spec_(spec), pitch_(2.0 * std::numbers::pi / spec.teeth), radius_(radius), dt_(dt), rng_(seed) {
+  window_steps_ = std::max(1L, whole_steps(spec.window, dt));
+  filter_gain_ = spec.filter > 0.0 ? 1.0 - std::exp(-dt / spec.filter) : 1.0;
+  delay_steps_ = whole_steps(spec.delay, dt);
+}
+
+double ToothedRing::reading(double omega_m) {
+  const double v = omega_m * radius_;
+  if (v < spec_.min_speed) return 0.0;  // dropout: no signal
+  return spec_.noise > 0.0 ? std::max(0.0, v + spec_.noise * rng_.normal()) : v;
+}
+
+void ToothedRing::start(double t0, double angle, double omega0) {
+  t_prev_ = t0;
+  angle_prev_ = angle;
+  index_ = static_cast<long>(std::floor(angle / pitch_));
+  const double w = std::abs(omega0);
+  // The ring has turned at omega0 before t0: its last edge and period are known.
+  if (w * radius_ > 0.0) {
+    const double since = (angle - static_cast<double>(index_) * pitch_) / std::max(w, 1e-300);
+    period_ = pitch_ / w;
+    t_edge_ = t0 - (omega0 >= 0.0 ? since : period_ - since);
+    have_edge_ = true;
+  }
+  raw_ = reading(w);
+  filtered_ = raw_;
+  out_ = raw_;
+  line_.assign(static_cast<std::size_t>(delay_steps_), raw_);
+}
+
+void ToothedRing::sample(double t, double angle) {
+  const long index = static_cast<long>(std::floor(angle / pitch_));
+  const long n = std::labs(index - index_);
+  if (spec_.method == WheelSensing::Period) {
+    if (n > 0) {
+      // The last edge crossed in this step, its time interpolated in the step.
+      const double edge_angle = static_cast<double>(index > index_ ? index : index + 1) * pitch_;
+      double te = t_prev_ + (edge_angle - angle_prev_) / (angle - angle_prev_) * (t - t_prev_);
+      if (spec_.timer > 0.0) te = std::floor(te / spec_.timer) * spec_.timer;  // the timer's tick before the edge
+      if (have_edge_ && te > t_edge_) {
+        period_ = (te - t_edge_) / static_cast<double>(n);
+        raw_ = reading(pitch_ / period_);
+      }
+      t_edge_ = te;
+      have_edge_ = true;
+    } else if (have_edge_ && raw_ > 0.0 && t - t_edge_ > 2.0 * period_) {
+      // An edge missing (none for twice the last period): the wheel has slowed; its mean
+      // speed since the last edge is below pitch / (t - t_edge), and so is the reading.
+      const double bound = pitch_ / (t - t_edge_) * radius_;
+      if (bound < raw_) raw_ = bound < spec_.min_speed ? 0.0 : bound;
+    }
+  } else {
+    count_ += n;
+    if (++steps_ >= window_steps_) {
+      raw_ = reading(static_cast<double>(count_) * pitch_ / (static_cast<double>(steps_) * dt_));
+      count_ = 0;
+      steps_ = 0;
+    }
+  }
+  if (filter_gain_ < 1.0) filtered_ += filter_gain_ * (raw_ - filtered_);
+  else filtered_ = raw_;
+  edges_ += n;
+  index_ = index;
+  t_prev_ = t;
+  angle_prev_ = angle;
+  if (delay_steps_ > 0) {
+    line_.push_back(filtered_);
+    out_ = line_.front();
+    line_.pop_front();
+  } else {
+    out_ = filtered_;
+  }
+}
+
+// ---------------------------------------------------------------- inertial
+
+InertialChannel::InertialChannel(const InertialChannelSpec& spec, double dt, std::uint64_t seed, double sign)
+    : spec_(spec), delay_steps_(whole_steps(spec.delay, dt)), rng_(seed), sign_(sign) {}
+
+void InertialChannel::sample(double truth) {
+  if (delay_steps_ > 0) {
+    if (line_.empty()) line_.assign(static_cast<std::size_t>(delay_steps_), truth);
+    line_.push_back(truth);
+    out_ = line_.front();
+    line_.pop_front();
+  } else {
+    out_ = truth;
+  }
+}
+
+double InertialChannel::read() {
+  double x = out_ + spec_.bias;
+  if (spec_.noise > 0.0) x += sign_ * spec_.noise * rng_.normal();
+  return x;
+}
+
+void specific_force(const std::array<double, 4>& q, double a_x, double a_y, double g, double& f_x, double& f_y) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  // World z components of the chassis x and y axes (rows of the rotation matrix).
+  const double xz = 2.0 * (x * z - w * y);
+  const double yz = 2.0 * (y * z + w * x);
+  // f = a - g_vec with g_vec = (0, 0, -g): f . e = a . e + g (e . z).
+  f_x = a_x + g * xz;
+  f_y = a_y + g * yz;
+}
+
+// ---------------------------------------------------------------- estimator
+
+double SpeedEstimatorState::update(const std::vector<double>& wheels, double ax, bool braking, bool traction, double dt) {
+  double hi = 0.0, lo = wheels.empty() ? 0.0 : wheels[0];
+  for (double w : wheels) {
+    hi = std::max(hi, w);
+    lo = std::min(lo, w);
+  }
+  // In traction the driven wheels spin faster than the vehicle: the slowest wheel is the best bound.
+  const double sel = traction && !braking ? lo : hi;
+  if (!started_) {
+    started_ = true;
+    v_ = sel;
+    b_ = 0.0;
+    return v_;
+  }
+  if (spec_.type == SpeedEstimator::SelectHigh) {
+    v_ = std::clamp(sel, v_ - spec_.decel_limit * dt, v_ + spec_.accel_limit * dt);
+    return v_;
+  }
+  // Fusion: v' = a_s - b + correction. While no law regulates, the wheels roll with
+  // small slip: a second-order observer (corner w0, damping 0.7) corrects v and the
+  // accelerometer's offset b both ways. While a law regulates, a braked wheel is slower
+  // than the vehicle: only a wheel faster than the estimate corrects it (upwards).
+  // The braking pitch: f_x = a - g sin(pitch) with pitch = -k a, so a = f_x / (1 + g k).
+  v_ += (ax / (1.0 + 9.81 * spec_.pitch_gradient) - b_) * dt;
+  const double e = sel - v_;
+  if (!braking && !traction) {
+    const double w0 = 2.0 * std::numbers::pi * spec_.bandwidth;
+    v_ += std::min(1.0, 1.4 * w0 * dt) * e;
+    b_ -= w0 * w0 * dt * e;
+  } else if ((braking && e > 0.0) || (traction && !braking && e < 0.0)) {
+    // A braked car does not speed up: the correction raises the estimate at most
+    // rise_limit (a wheel overshoots the ground speed on the tire's compliance when
+    // its brake is released; followed at once, each overshoot would ratchet it up).
+    v_ += std::min(std::min(1.0, dt / spec_.catch_up) * std::abs(e), spec_.rise_limit * dt) * (e > 0.0 ? 1.0 : -1.0);
+  }
+  v_ = std::max(0.0, v_);
+  return v_;
+}
+
+// ---------------------------------------------------------------- chain
+
+SensorChain::SensorChain(const SensorSpec& spec, const PlantState& s0, double wheel_radius, double dt, bool car)
+    : car_(car),
+      ax_ch_(spec.accel, dt, stream_seed(static_cast<std::uint64_t>(spec.seed), kStreamAx), 1.0),
+      ay_ch_(spec.lateral, dt, stream_seed(static_cast<std::uint64_t>(spec.seed), kStreamAy), spec.mirror ? -1.0 : 1.0),
+      yaw_ch_(spec.yaw_rate, dt, stream_seed(static_cast<std::uint64_t>(spec.seed), kStreamYaw), spec.mirror ? -1.0 : 1.0),
+      est_(spec.estimator) {
+  const double r_ecu = wheel_radius * (1.0 + spec.wheel.radius_error);
+  for (std::size_t i = 0; i < s0.wheels.size(); ++i) {
+    // Mirror: the left wheel draws its right twin's stream (0 <-> 1, 2 <-> 3).
+    const std::uint64_t stream = spec.mirror && car ? (i ^ 1U) : i;
+    rings_.emplace_back(spec.wheel, r_ecu, dt, stream_seed(static_cast<std::uint64_t>(spec.seed), stream));
+    rings_.back().start(s0.t, s0.wheels[i].spin_angle, s0.wheels[i].omega);
+  }
+  wheel_speed_.resize(rings_.size());
+  for (std::size_t i = 0; i < rings_.size(); ++i) wheel_speed_[i] = rings_[i].speed();
+  sample_inertial(s0);
+  est_.update(wheel_speed_, 0.0, false, false, 0.0);  // the estimate at t = 0: the wheels (rolling freely)
+}
+
+void SensorChain::sample_inertial(const PlantState& s) {
+  if (car_) {
+    double fx = 0.0, fy = 0.0;
+    specific_force(s.orientation, s.ax, s.ay, kGravity, fx, fy);
+    ax_ch_.sample(fx);
+    ay_ch_.sample(fy);
+    yaw_ch_.sample(s.yaw_rate);
+  } else {
+    ax_ch_.sample(s.a);  // the quarter car's body does not pitch, its road is level
+  }
+}
+
+void SensorChain::sample(const PlantState& s) {
+  for (std::size_t i = 0; i < rings_.size(); ++i) {
+    rings_[i].sample(s.t, s.wheels[i].spin_angle);
+    wheel_speed_[i] = rings_[i].speed();
+  }
+  sample_inertial(s);
+}
+
+void SensorChain::control_tick(bool braking, bool traction, double dt_control) {
+  ax_ = ax_ch_.read();
+  if (car_) {
+    ay_ = ay_ch_.read();
+    yaw_rate_ = yaw_ch_.read();
+  }
+  est_.update(wheel_speed_, ax_, braking, traction, dt_control);
+}
+
+}  // namespace tl

@@ -1,0 +1,322 @@
+// The signal chain (docs/sensors.md): a toothed ring against its closed forms, the
+// inertial sensors' specific force, the reference-speed estimators, the ECU delay,
+// seeded determinism.
+#include "tractionlab/sim/sensors.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "tractionlab/sim/simulation.hpp"
+
+namespace tl {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// A ring turning at a constant rate from angle 0 at t = 0, sampled every dt.
+struct Spin {
+  double omega, dt;
+  double angle(long k) const { return omega * dt * static_cast<double>(k); }
+};
+
+TEST(ToothedRing, PeriodMeasurementIsExactAtConstantSpeedWithAnExactTimer) {
+  WheelSensorSpec w;
+  w.teeth = 48;
+  w.timer = 0.0;
+  w.min_speed = 0.0;
+  const double r = 0.3, dt = 1e-3;
+  const Spin sp{50.0, dt};  // 15 m/s, an edge every 2 pi / (48 x 50) = 2.618 ms
+  ToothedRing ring(w, r, dt, 1);
+  ring.start(0.0, 0.0, 0.0);
+  EXPECT_EQ(ring.raw(), 0.0);  // at rest before t = 0: no edge, no reading
+  for (long k = 1; k <= 100; ++k) ring.sample(dt * static_cast<double>(k), sp.angle(k));
+  // Edges every pitch / omega; the period between two interpolated edges is pitch / omega.
+  EXPECT_EQ(ring.edges(), static_cast<long>(std::floor(50.0 * 0.1 / (2 * kPi / 48))));
+  EXPECT_NEAR(ring.raw(), 50.0 * r, 1e-9);
+}
+
+TEST(ToothedRing, PeriodOnATimerIsPitchOverAWholeNumberOfTicks) {
+  WheelSensorSpec w;
+  w.teeth = 48;
+  w.timer = 1e-4;  // a coarse timer to make the quantisation visible
+  w.min_speed = 0.0;
+  const double r = 0.3, dt = 1e-3, omega = 50.0;
+  const double pitch = 2 * kPi / 48, period = pitch / omega;  // 2.618 ms = 26.18 ticks
+  ToothedRing ring(w, r, dt, 1);
+  ring.start(0.0, 0.0, 0.0);
+  const Spin sp{omega, dt};
+  for (long k = 1; k <= 200; ++k) {
+    ring.sample(dt * static_cast<double>(k), sp.angle(k));
+    if (ring.edges() < 2) continue;
+    // The reading is r pitch / (n tau) with n = floor(P / tau) or ceil(P / tau).
+    const double n = r * pitch / (ring.raw() * w.timer);
+    EXPECT_NEAR(n, std::round(n), 1e-6);
+    EXPECT_TRUE(std::round(n) == std::floor(period / w.timer) || std::round(n) == std::ceil(period / w.timer)) << n;
+  }
+}
+
+TEST(ToothedRing, CountingWindowGivesFloorOfTheTeethPassed) {
+  WheelSensorSpec w;
+  w.teeth = 48;
+  w.method = WheelSensing::Count;
+  w.window = 0.005;
+  w.min_speed = 0.0;
+  const double r = 0.3, dt = 1e-3, omega = 37.0;
+  const double pitch = 2 * kPi / 48, T = 0.005;
+  ToothedRing ring(w, r, dt, 1);
+  ring.start(0.0, 0.0, omega);
+  const Spin sp{omega, dt};
+  for (long k = 1; k <= 100; ++k) {
+    ring.sample(dt * static_cast<double>(k), sp.angle(k));
+    if (k % 5 != 0) continue;
+    // Window j ends at t = j T: n = floor(theta(jT) / pitch) - floor(theta((j-1)T) / pitch).
+    const double n = std::floor(sp.angle(k) / pitch) - std::floor(sp.angle(k - 5) / pitch);
+    EXPECT_NEAR(ring.raw(), n * pitch * r / T, 1e-12) << k;
+  }
+  // The first window alone: floor(omega T N / (2 pi)) teeth.
+  ToothedRing first(w, r, dt, 1);
+  first.start(0.0, 0.0, omega);
+  for (long k = 1; k <= 5; ++k) first.sample(dt * static_cast<double>(k), sp.angle(k));
+  EXPECT_NEAR(first.raw(), std::floor(omega * T * 48 / (2 * kPi)) * pitch * r / T, 1e-12);
+}
+
+TEST(ToothedRing, DropsOutBelowItsMinimumSpeedAndDecaysOnALockedWheel) {
+  WheelSensorSpec w;
+  w.timer = 0.0;
+  w.min_speed = 1.0;
+  const double r = 0.3, dt = 1e-3;
+  ToothedRing slow(w, r, dt, 1);
+  slow.start(0.0, 0.0, 3.0);  // 0.9 m/s < 1 m/s
+  EXPECT_EQ(slow.raw(), 0.0);
+  // A wheel at 10 m/s that locks at t = 0.05 s: the reading is bounded by
+  // pitch r / (t - t_edge), and is 0 once that bound is below min_speed.
+  ToothedRing lock(w, r, dt, 1);
+  lock.start(0.0, 0.0, 10.0 / r);
+  double angle = 0.0;
+  for (long k = 1; k <= 400; ++k) {
+    if (k <= 50) angle += 10.0 / r * dt;
+    lock.sample(dt * static_cast<double>(k), angle);
+    if (k == 50) {
+      EXPECT_NEAR(lock.raw(), 10.0, 1e-9);
+    }
+  }
+  // The bound pitch r / (t - t_edge) falls below 1 m/s after 2 pi 0.3 / 48 / 1 = 39 ms.
+  EXPECT_EQ(lock.raw(), 0.0);
+}
+
+TEST(ToothedRing, DelayNoiseAndRadiusError) {
+  WheelSensorSpec w;
+  w.timer = 0.0;
+  w.min_speed = 0.0;
+  w.radius_error = 0.02;
+  w.delay = 0.003;
+  const double r = 0.3, dt = 1e-3;
+  // The ring converts with the ECU's radius r (1 + radius_error) (SensorChain passes it).
+  ToothedRing ring(w, r * (1.0 + w.radius_error), dt, 1);
+  ring.start(0.0, 0.0, 40.0);
+  std::vector<double> raw;
+  double angle = 0.0, omega = 40.0;
+  for (long k = 1; k <= 300; ++k) {
+    omega += 0.2;  // accelerating: the reading changes edge to edge
+    angle += omega * dt;
+    ring.sample(dt * static_cast<double>(k), angle);
+    raw.push_back(ring.raw());
+    if (k > 3) {
+      EXPECT_EQ(ring.speed(), raw[static_cast<std::size_t>(k - 4)]);
+    }
+  }
+  // The reading is (1 + e) r omega, omega the mean between the last two edges (at most
+  // 2 steps old at 100 rad/s: 0.2 rad/s a step).
+  EXPECT_NEAR(ring.raw(), 1.02 * r * omega, 1.02 * r * 0.2 * 3);
+  // Noise: zero-mean, the set rms, drawn per new reading.
+  w.delay = 0.0;
+  w.radius_error = 0.0;
+  w.noise = 0.1;
+  ToothedRing noisy(w, r, dt, 7);
+  noisy.start(0.0, 0.0, 40.0);
+  double s1 = 0.0, s2 = 0.0;
+  long n = 0;
+  angle = 0.0;
+  long last_edges = 0;
+  for (long k = 1; k <= 200000; ++k) {
+    angle += 40.0 * dt;
+    noisy.sample(dt * static_cast<double>(k), angle);
+    if (noisy.edges() == last_edges) continue;
+    last_edges = noisy.edges();
+    const double e = noisy.raw() - 12.0;
+    s1 += e;
+    s2 += e * e;
+    ++n;
+  }
+  EXPECT_NEAR(s1 / static_cast<double>(n), 0.0, 0.003);
+  EXPECT_NEAR(std::sqrt(s2 / static_cast<double>(n)), 0.1, 0.003);
+}
+
+TEST(Rng, SameSeedSameNumbersOtherSeedOthersAndUnitNormals) {
+  Rng a(stream_seed(5, 0)), b(stream_seed(5, 0)), c(stream_seed(6, 0)), d(stream_seed(5, 1));
+  bool differ_c = false, differ_d = false;
+  for (int i = 0; i < 100; ++i) {
+    const double x = a.normal();
+    EXPECT_EQ(x, b.normal());
+    differ_c = differ_c || x != c.normal();
+    differ_d = differ_d || x != d.normal();
+  }
+  EXPECT_TRUE(differ_c);
+  EXPECT_TRUE(differ_d);
+  Rng g(stream_seed(1, 0));
+  double s1 = 0.0, s2 = 0.0;
+  const int n = 400000;
+  for (int i = 0; i < n; ++i) {
+    const double x = g.normal();
+    s1 += x;
+    s2 += x * x;
+  }
+  EXPECT_NEAR(s1 / n, 0.0, 0.005);       // 3.2 sigma of the mean (1 / sqrt(n) = 0.0016)
+  EXPECT_NEAR(s2 / n, 1.0, 0.008);       // 3.6 sigma of the variance (sqrt(2 / n) = 0.0022)
+}
+
+TEST(SpecificForce, AccelerometerSeesGravityThroughPitchAndRoll) {
+  double fx = 0.0, fy = 0.0;
+  specific_force({1, 0, 0, 0}, -8.0, 1.5, 9.81, fx, fy);
+  EXPECT_DOUBLE_EQ(fx, -8.0);
+  EXPECT_DOUBLE_EQ(fy, 1.5);
+  // Nose down by theta (a rotation about +y by +theta takes x to (cos, 0, -sin)):
+  // the accelerometer reads a_x - g sin(theta), the braking looks harder.
+  const double th = 0.03;
+  specific_force({std::cos(th / 2), 0, std::sin(th / 2), 0}, -8.0, 0.0, 9.81, fx, fy);
+  EXPECT_NEAR(fx, -8.0 - 9.81 * std::sin(th), 1e-12);
+  // Right side down by phi (rotation about +x by +phi lifts y: y -> (0, cos, sin)): a_y + g sin(phi).
+  specific_force({std::cos(th / 2), std::sin(th / 2), 0, 0}, 0.0, 2.0, 9.81, fx, fy);
+  EXPECT_NEAR(fy, 2.0 + 9.81 * std::sin(th), 1e-12);
+  // At rest on a 10 % up-grade (nose up by atan 0.1): f_x = +g sin(atan 0.1).
+  const double gr = std::atan(0.1);
+  specific_force({std::cos(-gr / 2), 0, std::sin(-gr / 2), 0}, 0.0, 0.0, 9.81, fx, fy);
+  EXPECT_NEAR(fx, 9.81 * 0.1 / std::sqrt(1.01), 1e-12);
+}
+
+TEST(SpeedEstimator, SelectHighFallsAtMostAtItsDecelerationLimit) {
+  EstimatorSpec e;
+  e.type = SpeedEstimator::SelectHigh;
+  e.decel_limit = 10.0;
+  e.accel_limit = 4.0;
+  SpeedEstimatorState est(e);
+  const double dt = 1e-3;
+  est.update({20.0, 20.0}, 0.0, false, false, dt);
+  EXPECT_EQ(est.value(), 20.0);
+  // Both wheels dip to 15 m/s in an ABS cycle: the estimate falls 10 m/s^2, no faster.
+  for (int k = 1; k <= 600; ++k) {
+    est.update({15.0, 14.0}, 0.0, true, false, dt);
+    EXPECT_NEAR(est.value(), std::max(15.0, 20.0 - 10.0 * dt * k), 1e-9);
+  }
+  // A wheel back at 19 m/s: the estimate rises at 4 m/s^2, no faster.
+  for (int k = 1; k <= 100; ++k) {
+    est.update({19.0, 14.0}, 0.0, true, false, dt);
+    EXPECT_NEAR(est.value(), 15.0 + 4.0 * dt * k, 1e-9);
+  }
+}
+
+TEST(SpeedEstimator, FusionIntegratesTheAccelerometerThroughWheelDipsAndLearnsItsOffset) {
+  EstimatorSpec e;
+  e.type = SpeedEstimator::Fusion;
+  SpeedEstimatorState est(e);
+  const double dt = 1e-3, a = -8.0;
+  double v = 25.0;
+  est.update({v}, a, false, false, dt);
+  // ABS regulating, the wheel 10 % slower than the vehicle: the estimate is v itself
+  // (the accelerometer integrated), the slow wheel does not pull it down.
+  for (int k = 0; k < 1000; ++k) {
+    v += a * dt;
+    est.update({0.9 * v}, a, true, false, dt);
+  }
+  EXPECT_NEAR(est.value(), v, 1e-9);
+  // A wheel faster than the estimate (a released wheel at the vehicle's speed) pulls it
+  // up with the catch_up time constant, but never faster than rise_limit.
+  SpeedEstimatorState slow(e);
+  slow.update({10.0}, 0.0, true, false, dt);
+  for (int k = 0; k < 200; ++k) slow.update({11.0}, 0.0, true, false, dt);
+  EXPECT_NEAR(slow.value(), 10.0 + e.rise_limit * 0.2, 1e-9);
+  EstimatorSpec fast_spec = e;
+  fast_spec.rise_limit = 1000.0;
+  SpeedEstimatorState low(fast_spec);
+  low.update({10.0}, 0.0, true, false, dt);
+  for (int k = 0; k < 200; ++k) low.update({11.0}, 0.0, true, false, dt);
+  EXPECT_NEAR(low.value(), 11.0, 1e-3);  // 10 time constants of 0.02 s: (1 - 0.05)^200 = 3.5e-5
+  // Rolling freely at constant speed, the accelerometer off by +0.3 m/s^2: the observer learns it.
+  SpeedEstimatorState bias(e);
+  for (int k = 0; k < 20000; ++k) bias.update({20.0}, 0.3, false, false, dt);
+  EXPECT_NEAR(bias.bias(), 0.3, 1e-6);
+  EXPECT_NEAR(bias.value(), 20.0, 1e-6);
+}
+
+// ------------------------------------------------------------ whole runs
+
+std::string scenario_path(const std::string& rel) { return std::string(TL_SOURCE_DIR) + "/scenarios/" + rel; }
+
+struct RunOut {
+  RunResult result;
+  std::string csv;
+};
+
+RunOut run(const std::string& rel, const std::vector<std::string>& sets = {}) {
+  std::vector<Override> ov;
+  for (const auto& s : sets) ov.push_back(parse_override(s));
+  const Scenario sc = load_scenario(scenario_path(rel), ov);
+  std::ostringstream csv;
+  Simulation sim(sc, &csv);
+  sim.run();
+  return {sim.result(), csv.str()};
+}
+
+TEST(SensorChain, SameSeedSameBytesOtherSeedOtherBytes) {
+  const std::vector<std::string> noisy = {"sensors.wheel.noise=0.05", "sensors.accel.noise=0.05", "sim.duration=0.6"};
+  std::vector<std::string> s1 = noisy, s2 = noisy;
+  s1.push_back("sensors.seed=11");
+  s2.push_back("sensors.seed=12");
+  const RunOut a = run("sensors/paper-48-teeth.yaml", s1), b = run("sensors/paper-48-teeth.yaml", s1);
+  const RunOut c = run("sensors/paper-48-teeth.yaml", s2);
+  EXPECT_EQ(a.csv, b.csv);
+  EXPECT_NE(a.csv, c.csv);
+  // The sensed columns are there, and only with a sensors: section.
+  EXPECT_NE(a.csv.substr(0, a.csv.find('\n')).find(",v_ref,ax_sensed,w0_speed_sensed,w0_slip_sensed"), std::string::npos);
+  const RunOut ideal = run("paper/elhadri-braking.yaml", {"sim.duration=0.1"});
+  EXPECT_EQ(ideal.csv.substr(0, ideal.csv.find('\n')).find("sensed"), std::string::npos);
+  EXPECT_FALSE(ideal.result.metrics.at("vref_max_error").has_value());
+  EXPECT_TRUE(a.result.metrics.at("vref_max_error").has_value());
+}
+
+TEST(SensorChain, ControllersReadTheEstimateNotTheTrueSpeed) {
+  // A 5 % radius error: the sensed wheel speed is 5 % high, and so is the estimate built
+  // from it while no law regulates; the controller sees it (not the true v).
+  const Scenario sc = load_scenario(scenario_path("sensors/paper-48-teeth.yaml"),
+                                    {parse_override("sensors.wheel.radius_error=0.05"), parse_override("sim.duration=0.05")});
+  Simulation sim(sc, nullptr);
+  for (int k = 0; k < 20; ++k) sim.step();
+  ASSERT_NE(sim.sensors(), nullptr);
+  EXPECT_NEAR(sim.sensors()->wheel_speed(0), 1.05 * sim.state().wheels[0].speed, 0.01 * sim.state().wheels[0].speed);
+  EXPECT_GT(sim.sensors()->v_ref(), 1.03 * sim.state().v);
+}
+
+TEST(Ecu, ComputationDelayHoldsEachCommandForItsDelay) {
+  // No law (passthrough): the applied brake command is the driver's demand of delay ago.
+  const Scenario sc = load_scenario(scenario_path("paper/elhadri-braking.yaml"),
+                                    {parse_override("controller.type=none"), parse_override("controller.delay=0.004"),
+                                     parse_override("controller.rate=500"), parse_override("sim.duration=0.3"),
+                                     parse_override("driver.brake_torque=[[0, 0], [0.2, 1000]]")});
+  Simulation sim(sc, nullptr);
+  std::vector<double> demand;
+  for (int k = 0; k < 250; ++k) {
+    const long step = k;
+    // The command computed at the tick of step j (j even: 500 Hz at 1 ms) acts from step j + 4.
+    demand.push_back(std::clamp(1000.0 * (0.001 * static_cast<double>(step)) / 0.2, 0.0, 1000.0));
+    sim.step();
+    const long acting_tick = step - 4 >= 0 ? ((step - 4) / 2) * 2 : -1;
+    const double expect = acting_tick >= 0 ? demand[static_cast<std::size_t>(acting_tick)] : 0.0;
+    EXPECT_NEAR(sim.command(0).brake_torque, expect, 1e-6) << "step " << step;
+  }
+}
+
+}  // namespace
+}  // namespace tl
