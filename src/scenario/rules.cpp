@@ -146,11 +146,13 @@ void check_timing(const Reader& r, const YAML::Node& root, const Scenario& sc) {
     r.fail(rn ? rn : s, "controller.rate", "'controller.rate' is too low: its control period is longer than the run (expected at least 1 / sim.duration)");
   // Delays and the counting window: whole physics steps (0 allowed for a delay).
   {
+    // (The sensors' keys only with a sensors: section; the window only for counting.)
     const SensorSpec& ss = sc.sensors;
+    const bool on = ss.enabled, count = on && ss.wheel.method == WheelSensing::Count;
     const std::pair<const char*, double> periods[] = {
-        {"controller.delay", sc.controller.delay},       {"sensors.wheel.delay", ss.wheel.delay},
-        {"sensors.wheel.window", ss.wheel.window},       {"sensors.accel.delay", ss.accel.delay},
-        {"sensors.lateral.delay", ss.lateral.delay},     {"sensors.yaw_rate.delay", ss.yaw_rate.delay}};
+        {"controller.delay", sc.controller.delay},          {"sensors.wheel.delay", on ? ss.wheel.delay : 0.0},
+        {"sensors.wheel.window", count ? ss.wheel.window : 0.0}, {"sensors.accel.delay", on ? ss.accel.delay : 0.0},
+        {"sensors.lateral.delay", on ? ss.lateral.delay : 0.0},  {"sensors.yaw_rate.delay", on ? ss.yaw_rate.delay : 0.0}};
     for (const auto& [key, value] : periods) {
       const double q = value / sim.dt;
       if (std::abs(q - std::round(q)) <= 1e-6 && q <= 1e9) continue;

@@ -299,6 +299,19 @@ TEST(SensorChain, ControllersReadTheEstimateNotTheTrueSpeed) {
   EXPECT_GT(sim.sensors()->v_ref(), 1.03 * sim.state().v);
 }
 
+TEST(SensorKeys, PeriodsAreWholeStepsAndOnlyWhereTheyApply) {
+  const std::string paper = scenario_path("paper/elhadri-braking.yaml");
+  // Without a sensors: section (or with period measurement) the counting window is not checked.
+  EXPECT_NO_THROW(load_scenario(paper, {parse_override("sim.dt=0.002"), parse_override("controller.rate=500")}));
+  EXPECT_NO_THROW(load_scenario(scenario_path("sensors/paper-48-teeth.yaml"), {parse_override("sim.dt=0.002"), parse_override("controller.rate=500")}));
+  // Counting in a 5 ms window at 2 ms steps, a 1.5 ms delay at 1 ms: refused, at the key.
+  EXPECT_THROW(load_scenario(scenario_path("sensors/paper-48-teeth.yaml"),
+                             {parse_override("sim.dt=0.002"), parse_override("controller.rate=500"), parse_override("sensors.wheel.method=count")}),
+               ScenarioError);
+  EXPECT_THROW(load_scenario(paper, {parse_override("controller.delay=0.0015")}), ScenarioError);
+  EXPECT_THROW(load_scenario(scenario_path("sensors/paper-48-teeth.yaml"), {parse_override("sensors.accel.delay=0.0015")}), ScenarioError);
+}
+
 TEST(Ecu, ComputationDelayHoldsEachCommandForItsDelay) {
   // No law (passthrough): the applied brake command is the driver's demand of delay ago.
   const Scenario sc = load_scenario(scenario_path("paper/elhadri-braking.yaml"),
