@@ -3,6 +3,7 @@
 // element, apply, integrate (inside Plant::step), log and accumulate metrics.
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -13,6 +14,7 @@
 #include "tractionlab/controllers/controller.hpp"
 #include "tractionlab/sim/driver.hpp"
 #include "tractionlab/sim/metrics.hpp"
+#include "tractionlab/sim/sensors.hpp"
 #include "tractionlab/plant/plant.hpp"
 #include "tractionlab/scenario/scenario.hpp"
 
@@ -61,6 +63,8 @@ class Simulation {
   /// Replace wheel i's controller (a user's law: the Python bindings); returns the one
   /// it replaces. Takes effect at the next control tick; the caller resets the new one.
   std::unique_ptr<ctrl::WheelController> set_controller(std::size_t i, std::unique_ptr<ctrl::WheelController> c);
+  /// The ECU's sensors and estimator (null with ideal sensing).
+  const SensorChain* sensors() const { return sensors_.get(); }
 
  private:
   void write_header();
@@ -87,6 +91,15 @@ class Simulation {
   RunStatus status_ = RunStatus::Ok;
   std::string message_;
   std::unique_ptr<CsvRowWriter> writer_;
+  // The signal chain (sensors: section) and the ECU's computation delay.
+  std::unique_ptr<SensorChain> sensors_;
+  std::vector<ctrl::WheelCommand> computed_;  // the latest commands computed (act after delay_steps_)
+  struct Pending {
+    long step;  // the physics step from which they act
+    std::vector<ctrl::WheelCommand> cmd;
+  };
+  std::deque<Pending> pending_;
+  long delay_steps_ = 0;
   std::size_t columns_ = 0;
 };
 
