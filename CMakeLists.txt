@@ -103,12 +103,23 @@ if(BUILD_TESTING)
   # passing when every `expect:` bound holds (exit 0).
   file(GLOB_RECURSE TL_SCENARIOS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.yaml")
   list(FILTER TL_SCENARIOS EXCLUDE REGEX "/scenarios/presets/")  # presets are data, not tests
+  # Known failures: a scenario whose physical bound the model does not meet yet (named
+  # with the metric that fails, and in the scenario's comment). Its test passes only
+  # while exactly that bound fails; once it holds, the test fails and the entry goes.
+  set(TL_KNOWN_FAILURES
+      "sensors/car-wet-adaptive-smc=stopping_distance_m")  # issue 12: real sensing, wet, 104.7 m > 101.1 m
   foreach(scn IN LISTS TL_SCENARIOS)
     file(RELATIVE_PATH rel "${CMAKE_CURRENT_SOURCE_DIR}/scenarios" "${scn}")
     string(REGEX REPLACE "\\.yaml$" "" name "${rel}")
     add_test(NAME "scenario/${name}"
              COMMAND tractionlab run "${scn}" --out "${CMAKE_CURRENT_BINARY_DIR}/scenario-out/${name}" --quiet)
     set_tests_properties("scenario/${name}" PROPERTIES LABELS scenario)
+    foreach(kf IN LISTS TL_KNOWN_FAILURES)
+      if(kf MATCHES "^${name}=(.*)$")
+        set_tests_properties("scenario/${name}" PROPERTIES LABELS "scenario;known-failure"
+                             PASS_REGULAR_EXPRESSION "expectation failed: ${CMAKE_MATCH_1} = ")
+      endif()
+    endforeach()
   endforeach()
   add_subdirectory(tests/install)
   if(TL_FUZZ)

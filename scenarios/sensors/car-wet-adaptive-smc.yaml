@@ -29,7 +29,8 @@ expect:
   # locked F(1) = 0.80 of the peak): s <= 27.78^2 / (2 x 0.80 x 0.5 g) + 2.8 m = 101.1 m.
   # NOT MET with real sensing: the adaptive SMC stops in 104.7 m (98.2 m without the 2 ms
   # ECU delay), longer than the locked-wheel bound 101.1 m (docs/sensors.md, "Figures").
-  # The upper bound is left out so that the suite runs; it stays the physical requirement.
-  stopping_distance_m: {min: 74.1}
+  # A known failure (issue 12): CTest passes this scenario only while exactly this bound
+  # fails (TL_KNOWN_FAILURES in CMakeLists.txt), so a fix shows as a failing test.
+  stopping_distance_m: {min: 74.1, max: 101.1}
   # The driver holds the heading on a uniform road: nothing turns the car.
   heading_change_rad: {max: 0.02}
