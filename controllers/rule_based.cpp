@@ -82,6 +82,34 @@ WheelCommand RuleBasedAbs::update(const WheelMeasurement& m, double dt) {
       break;
   }
 
+  if (p_.valves) {
+    // Native valve states (a hydraulic modulator): the phases are what the valves do;
+    // phase 7's stepped build is a train of build pulses and holds.
+    Valve valve = Valve::Hold;
+    switch (st_.phase) {
+      case P::Build:
+      case P::BuildAccel: valve = Valve::Build; break;
+      case P::Release: valve = Valve::Dump; break;
+      case P::HoldDecel:
+      case P::HoldLow:
+      case P::HoldHigh: valve = Valve::Hold; break;
+      case P::SlowBuild: {
+        const double tau = std::fmod(st_.time_in_phase + 1e-9, p_.pulse_build_time + p_.pulse_hold_time);
+        valve = tau < p_.pulse_build_time ? Valve::Build : Valve::Hold;
+        break;
+      }
+    }
+    st_.time_in_phase += dt;
+    st_.torque = p_.brake_gain * m.brake_pressure;  // what the wheel cylinder applies
+    out.valve = valve;
+    out.brake_torque = st_.torque;
+    out.phase = Phase::Braking;
+    out.slip_ref = p_.slip_threshold;
+    out.mu_est = 0.0;
+    out.control = cap - st_.torque;
+    return out;
+  }
+
   double rate = 0.0;  // N m/s
   switch (st_.phase) {
     case P::Build:

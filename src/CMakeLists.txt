@@ -32,6 +32,7 @@ add_library(tl_core
   sim/metrics.cpp
   sim/metric_table.cpp
   sim/simulation.cpp
+  sim/brake_actuator.cpp
   io/atomic_file.cpp
   io/format.cpp
   io/process.cpp

@@ -16,6 +16,7 @@ add_executable(tl_tests
   src/simulation_test.cpp
   src/car_test.cpp
   src/csv_writer_test.cpp
+  src/brake_actuator_test.cpp
 )
 target_link_libraries(tl_tests PRIVATE tl_core tl_tire tl_controllers GTest::gtest_main tl_warnings)
 target_compile_definitions(tl_tests PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

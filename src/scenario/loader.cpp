@@ -348,6 +348,9 @@ Scenario load_scenario_text(const std::string& text, const std::string& file, co
   if (root["controller"]) read_controller(r, root["controller"], sc);
   else sc.controller_rear = sc.controller;
 
+  if (root["brakes"]) fr.read_section(root["brakes"], "brakes", [&] { describe(fr, sc.brakes); });
+  check_brakes(r, root, sc);
+
   const YAML::Node s = r.required(root, "", "sim");
   fr.read_section(s, "sim", [&] { describe(fr, sc.sim); });
   if (root["metrics"]) fr.read_section(root["metrics"], "metrics", [&] { describe(fr, sc.metrics); });

@@ -124,6 +124,13 @@ void check_driver(const Reader& r, const YAML::Node& d, const Scenario& sc) {
     r.fail(d, "driver", "'driver' needs brake_torque or drive_torque (N m schedules)");
 }
 
+void check_brakes(const Reader& r, const YAML::Node& root, const Scenario& sc) {
+  const auto& c = sc.vehicle.car;
+  if (sc.car() && sc.brakes.actuator == BrakeActuator::Hydraulic && (c.brake_lag > 0.0 || c.brake_rate_limit > 0.0))
+    r.fail(node_at(root, "brakes.actuator"), "brakes.actuator",
+           "'brakes.actuator: hydraulic' models the brake's dynamics itself (expected vehicle.brakes.lag and rate_limit 0)");
+}
+
 void check_timing(const Reader& r, const YAML::Node& root, const Scenario& sc) {
   const SimSpec& sim = sc.sim;
   const YAML::Node s = root["sim"];
@@ -184,6 +191,13 @@ void derive(Scenario& sc) {
   sc.controller.smc.max_brake_torque = sc.vehicle.max_brake_torque;
   for (ControllerSpec* cs : {&sc.controller, &sc.controller_rear})
     cs->bang_bang.max_brake_torque = cs->rule_based.max_brake_torque = sc.vehicle.max_brake_torque;
+  // The rule-based ABS sets the valves itself on the hydraulic modulator (docs/brakes.md).
+  for (ControllerSpec* cs : {&sc.controller, &sc.controller_rear}) {
+    const bool rear = cs == &sc.controller_rear && sc.car();
+    const double full = !sc.car() ? sc.vehicle.max_brake_torque : rear ? sc.vehicle.car.brake_max_rear : sc.vehicle.car.brake_max_front;
+    cs->rule_based.valves = sc.brakes.actuator == BrakeActuator::Hydraulic;
+    cs->rule_based.brake_gain = full / sc.brakes.hydraulic.max_pressure;
+  }
   auto& mdl_r = sc.controller_rear.smc.model;
   mdl_r = mdl;
   sc.controller_rear.smc.max_brake_torque = sc.vehicle.max_brake_torque;

@@ -13,6 +13,8 @@ void check_name(const Reader& r, const YAML::Node& n, const std::string& name);
 void check_vehicle(const Reader& r, const YAML::Node& v, const Scenario& sc);
 void check_road(const Reader& r, const YAML::Node& rd, const Scenario& sc);
 void check_driver(const Reader& r, const YAML::Node& d, const Scenario& sc);
+/// The hydraulic modulator replaces the car's brake lag and rate limit.
+void check_brakes(const Reader& r, const YAML::Node& root, const Scenario& sc);
 /// The plant for the model; the step, the run length, the control and output periods.
 void check_timing(const Reader& r, const YAML::Node& root, const Scenario& sc);
 

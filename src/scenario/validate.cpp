@@ -119,6 +119,7 @@ void validate(const Scenario& in) {
   check_name(r, none["name"], sc.name);
   check_vehicle(r, none["vehicle"], sc);
   check_timing(r, none, sc);
+  check_brakes(r, none, sc);
 }
 
 }  // namespace tl

@@ -15,6 +15,8 @@ const char* const kWheelColumns[] = {"omega", "speed", "slip", "slip_ref", "torq
                                      "mu", "mu_est", "brake_torque", "drive_torque", "control", "active",
                                      "transient_slip"};
 const char* const kCarWheelColumns[] = {"fy", "slip_angle", "steer"};
+// brakes.actuator: hydraulic only, after every other column (docs/brakes.md).
+const char* const kHydraulicWheelColumns[] = {"pressure", "valve", "pressure_source", "accumulator_volume"};
 
 }  // namespace
 
@@ -44,6 +46,15 @@ Simulation::Simulation(const Scenario& sc, std::ostream* csv)
   n_steps_ = std::lround(sc.sim.duration / sc.sim.dt);
   control_every_ = steps_per(1.0 / sc.controller.rate, sc.sim.dt);
   output_every_ = sc.sim.output_rate ? steps_per(1.0 / *sc.sim.output_rate, sc.sim.dt) : 1;
+  if (sc.brakes.actuator == BrakeActuator::Hydraulic) {
+    // Brake gain K = T_full / max_pressure: the driver's full demand is full master-cylinder pressure.
+    const CarSpec& car = sc.vehicle.car;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double full = car_ ? (i < 2 ? car.brake_max_front : car.brake_max_rear) : sc.vehicle.max_brake_torque;
+      hyd_.emplace_back(sc.brakes.hydraulic, full / sc.brakes.hydraulic.max_pressure, sc.sim.dt);
+    }
+    hyd_source_.assign(n, 0.0);
+  }
   demand_ = driver_.demand(0.0, plant_->state(), sc.sim.dt);
   for (std::size_t i = 0; i < n; ++i) {
     cmd_[i].brake_torque = demand_.wheels[i].brake;
@@ -67,6 +78,8 @@ void Simulation::write_header() {
     for (std::size_t i = 0; i < n; ++i)
       for (const char* c : kCarWheelColumns) h += ",w" + std::to_string(i) + "_" + c;
   }
+  for (std::size_t i = 0; i < hyd_.size(); ++i)
+    for (const char* c : kHydraulicWheelColumns) h += ",w" + std::to_string(i) + "_" + c;
   *csv_ << h << '\n';
   columns_ = static_cast<std::size_t>(std::count(h.begin(), h.end(), ',')) + 1;
 }
@@ -119,6 +132,12 @@ void Simulation::write_row() {
       col(w.steer);
     }
   }
+  for (std::size_t i = 0; i < hyd_.size(); ++i) {
+    col(hyd_[i].pressure());
+    col(static_cast<double>(static_cast<int>(hyd_[i].valve())));
+    col(hyd_source_[i]);
+    col(hyd_[i].accumulator_volume());
+  }
   assert(k == columns_);
   writer_->commit();
 }
@@ -140,6 +159,7 @@ void Simulation::step() {
       m.brake_demand = demand_.wheels[i].brake;
       m.drive_demand = demand_.wheels[i].drive;
       m.wheel = static_cast<int>(i);
+      if (!hyd_.empty()) m.brake_pressure = hyd_[i].pressure();
       cmd_[i] = ctrl_[i]->update(m, dt * static_cast<double>(control_every_));
     }
   }
@@ -176,6 +196,7 @@ void Simulation::step() {
       }
     }
   }
+  if (!hyd_.empty()) actuate_hydraulic(dt);
   // Tire force element, apply, integrate.
   plant_->step(act_, demand_.steer, dt);
   ++step_;
@@ -216,6 +237,33 @@ void Simulation::step() {
   if (last) {
     done_ = true;
     finish_output();
+  }
+}
+
+void Simulation::actuate_hydraulic(double dt) {
+  // The brake torques asked above (act_) become pressure requests of each wheel's
+  // modulator, or the controller sets the valves itself (docs/brakes.md, "Commands").
+  const HydraulicSpec& h = sc_.brakes.hydraulic;
+  for (std::size_t i = 0; i < hyd_.size(); ++i) {
+    HydraulicWheel& w = hyd_[i];
+    const ctrl::WheelCommand& c = cmd_[i];
+    const double k = w.gain();  // N m/Pa
+    // The master cylinder: the driver's demand over the gain (at most max_pressure).
+    double ps = k > 0.0 ? std::min(demand_.wheels[i].brake / k, h.max_pressure) : 0.0;
+    if (c.phase == ctrl::Phase::Traction) ps = std::max(ps, h.pump_pressure);  // TCS: the pump builds
+    if (c.phase == ctrl::Phase::Inactive) {
+      w.command(ValveState::Build);  // valves at rest: inlet open, outlet closed
+    } else {
+      switch (c.valve) {
+        case ctrl::Valve::Build: w.command(ValveState::Build); break;
+        case ctrl::Valve::Hold: w.command(ValveState::Hold); break;
+        case ctrl::Valve::Dump: w.command(ValveState::Dump); break;
+        case ctrl::Valve::Torque: w.track(k > 0.0 ? act_[i].brake_torque / k : 0.0, ps, dt); break;
+      }
+    }
+    w.step(ps, dt);
+    hyd_source_[i] = ps;
+    act_[i].brake_torque = std::min(w.torque(), sc_.vehicle.max_brake_torque);
   }
 }
 

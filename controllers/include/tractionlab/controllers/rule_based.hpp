@@ -68,6 +68,12 @@ struct RuleBasedAbsParams {
   double max_brake_torque = 5000.0;     ///< T_max, N m
   double min_demand = 1.0;              ///< regulates only while the brake demand exceeds this, N m
   double min_speed = 1.0;               ///< and v* = max(v, r w) is at least this, m/s
+  // Native valve states (brakes.actuator: hydraulic; docs/brakes.md): the phases set the
+  // valves (1, 5 build; 2, 4, 6 hold; 3 dump; 7 build pulses and holds), the rates above unused.
+  bool valves = false;                  ///< command valve states (set from brakes.actuator)
+  double brake_gain = 0.0;              ///< K of this wheel, N m/Pa, for the reported torque K p (set from the brakes)
+  double pulse_build_time = 0.001;      ///< valves: phase 7 build pulse, s
+  double pulse_hold_time = 0.005;       ///< valves: phase 7 hold between pulses, s
 };
 
 /// The scenario keys of this law (controller.type: rule_based); see bang_bang.hpp.
@@ -79,6 +85,8 @@ void describe(V& v, RuleBasedAbsParams& p) {
   v.positive("build_rate", p.build_rate, "N m/s", "brake-torque build rate, phases 1 and 5");
   v.positive("slow_build_rate", p.slow_build_rate, "N m/s", "brake-torque build rate, phase 7");
   v.positive("release_rate", p.release_rate, "N m/s", "brake-torque release rate, phase 3");
+  v.positive("pulse_build_time", p.pulse_build_time, "s", "brakes.actuator hydraulic: phase 7 build pulse of the inlet valve");
+  v.positive("pulse_hold_time", p.pulse_hold_time, "s", "brakes.actuator hydraulic: phase 7 hold between build pulses");
   // A cross-field rule: blames the first of its keys the section gives (at that key).
   v.rule({"accel_threshold_high", "accel_threshold"}, true, [&] { return p.accel_threshold_high > p.accel_threshold; },
          "'{P}.accel_threshold_high' (+A) must exceed accel_threshold (+a)");

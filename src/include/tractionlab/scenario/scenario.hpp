@@ -16,6 +16,7 @@
 #include "tractionlab/controllers/adaptive_smc.hpp"
 #include "tractionlab/controllers/bang_bang.hpp"
 #include "tractionlab/controllers/rule_based.hpp"
+#include "tractionlab/scenario/brakes_spec.hpp"
 #include "tractionlab/scenario/choices.hpp"
 #include "tractionlab/scenario/road.hpp"
 #include "tractionlab/scenario/schedule.hpp"
@@ -203,6 +204,7 @@ struct Scenario {
   DriverSpec driver;
   ControllerSpec controller;          ///< the quarter car's wheel; the car's front axle
   ControllerSpec controller_rear;     ///< the car's rear axle (controller.rear overrides; else = controller)
+  BrakesSpec brakes;                  ///< the brake actuator (torque | hydraulic modulator)
   SimSpec sim;
   MetricsSpec metrics;
   RenderSpec render;
@@ -229,6 +231,7 @@ void describe(V& v, Scenario& sc) {
   v.req(kBothModels).custom("initial", "mapping", "", "", "initial state: {speed: m/s} or {speed_kmh: km/h}");
   v.req(kBothModels).section("driver", "the driver's demands", [&] { describe(v, sc.driver); });
   v.custom("controller", "mapping", "", "{type: none}", "the law on every wheel; the car: per-axle overrides front, rear");
+  v.section("brakes", "the brake actuator: torque, or the hydraulic modulator (docs/brakes.md)", [&] { describe(v, sc.brakes); });
   v.req(kBothModels).section("sim", "plant, step, duration, stop", [&] { describe(v, sc.sim); });
   v.section("metrics", "settings of the metrics", [&] { describe(v, sc.metrics); });
   v.section("render", "frames and video (docs/rendering.md)", [&] { describe(v, sc.render); });

@@ -15,6 +15,7 @@
 #include "tractionlab/sim/metrics.hpp"
 #include "tractionlab/plant/plant.hpp"
 #include "tractionlab/scenario/scenario.hpp"
+#include "tractionlab/sim/brake_actuator.hpp"
 
 namespace tl {
 
@@ -63,6 +64,8 @@ class Simulation {
   void write_header();
   void fail_non_finite(const std::string& what);
   void write_row();
+  /// brakes.actuator: hydraulic: act_'s brake torques through each wheel's modulator.
+  void actuate_hydraulic(double dt);
 
   Scenario sc_;
   std::unique_ptr<Plant> plant_;
@@ -85,6 +88,8 @@ class Simulation {
   std::string message_;
   std::unique_ptr<CsvRowWriter> writer_;
   std::size_t columns_ = 0;
+  std::vector<HydraulicWheel> hyd_;  // brakes.actuator: hydraulic, one per wheel; empty: torque
+  std::vector<double> hyd_source_;   // each inlet's source pressure on the last step, Pa
 };
 
 /// Compare metrics with the scenario's bounds.

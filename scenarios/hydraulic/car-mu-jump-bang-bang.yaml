@@ -1,0 +1,25 @@
+# Friction drop while braking: dry (1.0) to packed snow (0.2) at x = 30 m, from 100 km/h, with
+# the hydraulic modulator, bang_bang on every wheel, the driver holding the heading, ideal sensing.
+name: hydraulic-car-mu-jump-bang-bang
+description: "Braking from 100 km/h, mu 1.0 -> 0.2 at x = 30 m, bang_bang through the hydraulic modulator."
+vehicle: {model: car, preset: sedan}
+# tire: the preset's (scenarios/presets/tire/sedan.yaml: peak 1.0 at s = 0.16, Pacejka similarity).
+road:
+  mu: 1.0
+  mu_zones: [[-100, 1.0], [30, 0.2]]    # along x: start m, mu
+initial: {speed_kmh: 100}
+driver:
+  brake_pedal: [[0, 0], [0.5, 0], [0.7, 1.0]]
+  steering: {mode: hold_heading}
+controller: {type: bang_bang, slip_ref: 0.12, min_speed: 2.0}
+brakes: {actuator: hydraulic}
+sim: {duration: 25, stop_speed: 0.5}
+expect:
+  # No wheel may lock after the jump while the law is active: the modulator must dump the
+  # dry-road pressure (up to 150 bar, 54 ms through the outlet) before the wheel stops.
+  lock_time_active_s: {max: 0.0}
+  heading_change_rad: {max: 0.05}
+  # Friction bound (as scenarios/car/mu-high-to-low-abs.yaml): s >= 110 m. Upper: even with
+  # no braking before the jump, the snow stop from 27.8 m/s at ECE R13-H's utilisation 0.75
+  # takes 27.78^2 / (2 x 0.75 x 0.2 g) = 262.2 m: s <= 30 + 262.2 + 2.8 m (build) = 295 m.
+  stopping_distance_m: {min: 110, max: 295}

@@ -1,0 +1,30 @@
+# Straight braking from 100 km/h on wet asphalt (mu 0.5) with the hydraulic modulator
+# (brakes.actuator: hydraulic, docs/brakes.md), rule_based on every wheel, ideal sensing.
+# Its torque-actuator twin: scenarios/car/straight-wet-abs.yaml with controller.type=rule_based.
+# rule_based: decel_threshold (-a) 50 m/s^2 instead of the paper wheel's 30: the valves'
+# stepped build (1 ms pulses of about 2 bar, 33 N m) shakes the sedan's lighter wheel past
+# 30 m/s^2 and released it at a few bar (docs/brakes.md, "Results").
+name: hydraulic-car-wet-rule-based
+description: "Braking from 100 km/h on wet asphalt (mu 0.5), rule_based through the hydraulic modulator."
+vehicle: {model: car, preset: sedan}
+# tire: the preset's (scenarios/presets/tire/sedan.yaml: peak 1.0 at s = 0.16, Pacejka similarity).
+road: {mu: 0.5}
+initial: {speed_kmh: 100}
+driver:
+  brake_pedal: [[0, 0], [0.5, 0], [0.7, 1.0]]   # full pedal in 0.2 s (150 bar in the master cylinder)
+  steering: {mode: hold_heading}
+controller: {type: rule_based, slip_ref: 0.12, decel_threshold: 50, min_speed: 2.0}   # ABS hands back to the driver below 2 m/s
+brakes: {actuator: hydraulic}
+sim: {duration: 15, stop_speed: 0.5}
+expect:
+  # The modulator (defaults, docs/brakes.md): the wheel pressure follows the master cylinder
+  # through the inlet orifice, at most 2 sqrt(150 bar) / k_in = 97 ms plus the 3 ms valve delay
+  # behind it: at most 0.1 s x 27.8 m/s = 2.8 m more than the torque actuator's stop.
+  # Friction bound: nothing stops shorter than v0^2 / (2 (mu g + drag + rolling)). Upper: the
+  # ideal peak-friction stop v0^2 / (2 mu g) = 78.7 m, at ECE R13-H's least adhesion
+  # utilisation 0.75 (an ABS must reach it), plus 2.8 m of pedal ramp and 2.8 m of build: 78.7 / 0.75 + 5.6 = 110.5 m.
+  stopping_distance_m: {min: 74.1, max: 110.5}
+  # No wheel may lock while its law is active (v* > 2 m/s): what an ABS is for.
+  lock_time_active_s: {max: 0.0}
+  # A uniform road and a driver holding the heading: nothing turns the car (as the torque twin).
+  heading_change_rad: {max: 0.02}

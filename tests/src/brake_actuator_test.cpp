@@ -1,0 +1,197 @@
+// The hydraulic modulator (sim/brake_actuator.hpp) against closed forms and against
+// an independent numerical integration of the orifice-into-compliance ODE.
+#include "tractionlab/sim/brake_actuator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace tl {
+namespace {
+
+constexpr double kDt = 0.001;  // s, the physics step
+
+HydraulicSpec spec(double delay = 0.0) {
+  HydraulicSpec h;  // the documented defaults
+  h.valve_delay = delay;
+  return h;
+}
+
+// k = Cd A sqrt(2 / rho) / C, written out here from the orifice law (not from the model).
+double k_of(const HydraulicSpec& h, double d) {
+  return h.discharge_coefficient * (std::numbers::pi * d * d / 4.0) * std::sqrt(2.0 / h.fluid_density) / h.compliance;
+}
+
+// Build from p0 toward ps: sqrt(ps - p) = sqrt(ps - p0) - k t / 2.
+double build_closed(double p0, double ps, double k, double t) {
+  const double u = std::sqrt(ps - p0) - 0.5 * k * t;
+  return u <= 0.0 ? ps : ps - u * u;
+}
+
+// RK4 on dp/dt = Cd A sqrt(2 (ps - p) / rho) / C at a fine step: independent of the
+// model's closed form.
+double build_rk4(double ps, const HydraulicSpec& h, double t_end) {
+  const double area = std::numbers::pi * h.inlet_diameter * h.inlet_diameter / 4.0;
+  auto f = [&](double p) {
+    const double dp = std::max(0.0, ps - p);
+    return h.discharge_coefficient * area * std::sqrt(2.0 * dp / h.fluid_density) / h.compliance;
+  };
+  const double hh = 1e-6;
+  double p = 0.0;
+  for (long i = 0; i < std::lround(t_end / hh); ++i) {
+    const double k1 = f(p), k2 = f(p + 0.5 * hh * k1), k3 = f(p + 0.5 * hh * k2), k4 = f(p + hh * k3);
+    p += hh / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return p;
+}
+
+TEST(HydraulicModulator, BuildThroughTheOrificeFollowsTheAnalyticSolution) {
+  const HydraulicSpec h = spec();
+  HydraulicWheel w(h, 1.0e-4, kDt);
+  const double ps = 1.0e7, k = k_of(h, h.inlet_diameter);
+  EXPECT_NEAR(w.k_inlet(), k, 1e-9 * k);
+  const double t_fill = 2.0 * std::sqrt(ps) / k;  // 2 sqrt(ps) / k
+  ASSERT_GT(t_fill, 0.02);                       // the defaults fill 100 bar in tens of ms
+  for (int n = 1; n * kDt < 1.5 * t_fill; ++n) {
+    w.command(ValveState::Build);
+    w.step(ps, kDt);
+    EXPECT_NEAR(w.pressure(), build_closed(0.0, ps, k, n * kDt), 1e-6 * ps) << n;
+  }
+  EXPECT_EQ(w.pressure(), ps);  // reached and stays
+  // Independent check: a fine RK4 of the ODE at half the fill time.
+  HydraulicWheel w2(h, 1.0e-4, kDt);
+  const long n_half = std::lround(0.5 * t_fill / kDt);
+  for (long i = 0; i < n_half; ++i) w2.step(ps, kDt);  // at rest the inlet is open: build
+  EXPECT_NEAR(w2.pressure(), build_rk4(ps, h, n_half * kDt), 1e-4 * ps);
+}
+
+TEST(HydraulicModulator, HoldKeepsThePressure) {
+  HydraulicWheel w(spec(), 1.0e-4, kDt);
+  for (int i = 0; i < 30; ++i) w.step(1.2e7, kDt);
+  const double p = w.pressure();
+  ASSERT_GT(p, 1.0e6);
+  w.command(ValveState::Hold);
+  for (int i = 0; i < 2000; ++i) {
+    w.step(1.2e7, kDt);  // the source above: the check valve stays shut
+    ASSERT_EQ(w.pressure(), p);
+  }
+  // A lower source (the driver lifts the pedal): fluid returns through the check valve.
+  for (int i = 0; i < 2000; ++i) w.step(2.0e6, kDt);
+  EXPECT_EQ(w.pressure(), 2.0e6);
+}
+
+TEST(HydraulicModulator, DumpToTheAccumulatorPressureConservesVolume) {
+  HydraulicSpec h = spec();
+  h.pump_flow = 0.0;  // nothing leaves the accumulator: the volumes must balance exactly
+  h.accumulator_volume = 1.0e-5;
+  HydraulicWheel w(h, 1.0e-4, kDt);
+  for (int i = 0; i < 500; ++i) w.step(1.0e7, kDt);
+  ASSERT_EQ(w.pressure(), 1.0e7);
+  w.command(ValveState::Dump);
+  const double k = k_of(h, h.outlet_diameter), pa = h.accumulator_pressure;
+  for (int n = 1; n < 300; ++n) {
+    w.step(1.0e7, kDt);
+    const double u = std::max(0.0, std::sqrt(1.0e7 - pa) - 0.5 * k * n * kDt);
+    EXPECT_NEAR(w.pressure(), pa + u * u, 1e-6 * 1.0e7) << n;
+  }
+  EXPECT_EQ(w.pressure(), pa);
+  EXPECT_NEAR(w.accumulator_volume(), h.compliance * (1.0e7 - pa), 1e-12 * h.compliance * 1.0e7);
+}
+
+TEST(HydraulicModulator, AFullAccumulatorLimitsTheDumpToThePumpFlow) {
+  HydraulicSpec h = spec();
+  h.accumulator_volume = 2.0e-7;  // takes 20 bar of the 100 bar in the wheel (C = 1e-13 m^3/Pa)
+  h.pump_flow = 1.0e-6;           // m^3/s: 100 bar/s out of the wheel cylinder once full
+  HydraulicWheel w(h, 1.0e-4, kDt);
+  for (int i = 0; i < 500; ++i) w.step(1.0e7, kDt);
+  w.command(ValveState::Dump);
+  for (int i = 0; i < 100; ++i) w.step(1.0e7, kDt);
+  ASSERT_NEAR(w.accumulator_volume(), h.accumulator_volume, 1e-18);
+  const double p0 = w.pressure();
+  for (int i = 0; i < 100; ++i) w.step(1.0e7, kDt);
+  // Full: p falls at pump_flow / C = 1e7 Pa/s, over 0.1 s by 1e6 Pa.
+  EXPECT_NEAR(p0 - w.pressure(), h.pump_flow / h.compliance * 0.1, 1.0);
+}
+
+// The delayed response is the undelayed one shifted by the delay, for a delay that is
+// a whole number of steps and for one that switches inside a step.
+TEST(HydraulicModulator, ValveDelayShiftsTheResponseByExactlyTheDelay) {
+  for (double delay : {0.003, 0.0025}) {
+    const HydraulicSpec h = spec(delay);
+    HydraulicWheel w(h, 1.0e-4, kDt);
+    w.command(ValveState::Hold);  // at rest the inlet is open; close it first
+    for (int i = 0; i < 10; ++i) w.step(1.0e7, kDt);
+    ASSERT_EQ(w.pressure(), 0.0);
+    const double t0 = w.time();
+    w.command(ValveState::Build);  // takes effect at t0 + delay
+    const double k = k_of(h, h.inlet_diameter);
+    for (int n = 1; n < 60; ++n) {
+      w.step(1.0e7, kDt);
+      const double since = std::max(0.0, n * kDt - delay);
+      EXPECT_NEAR(w.pressure(), build_closed(0.0, 1.0e7, k, since), 1e-6 * 1.0e7) << delay << " " << n;
+      if (n * kDt < delay - 1e-12) EXPECT_EQ(w.pressure(), 0.0) << "before the valve opens";
+    }
+    EXPECT_NEAR(w.time() - t0, 59 * kDt, 1e-12);
+  }
+}
+
+TEST(HydraulicModulator, TorqueIsTheGainTimesThePressure) {
+  const double gain = 2500.0 / 1.5e7;  // the sedan's front: 2500 N m at 150 bar
+  HydraulicWheel w(spec(), gain, kDt);
+  for (int i = 0; i < 200; ++i) {
+    w.step(1.5e7, kDt);
+    EXPECT_DOUBLE_EQ(w.torque(), gain * w.pressure());
+  }
+  EXPECT_NEAR(w.torque(), 2500.0, 1e-9);
+}
+
+// The inner pressure loop: a step request from 0 to 80 bar, then down to 30 bar, with
+// the valve delay. It must not act before the delay, reach the request within the
+// band once the orifice could have filled it, and hold it there.
+TEST(HydraulicModulator, InnerLoopTracksAStepRequest) {
+  const HydraulicSpec h = spec(0.003);
+  HydraulicWheel w(h, 1.0e-4, kDt);
+  w.command(ValveState::Hold);
+  for (int i = 0; i < 10; ++i) w.step(1.5e7, kDt);
+  const double ps = 1.5e7, up = 8.0e6, down = 3.0e6;
+  const double k_in = k_of(h, h.inlet_diameter), k_out = k_of(h, h.outlet_diameter);
+  const double t_up = 2.0 * (std::sqrt(ps) - std::sqrt(ps - up)) / k_in;  // orifice fill time, closed form
+  int n = 0;
+  for (; n * kDt < 0.3; ++n) {
+    w.track(up, ps, kDt);
+    w.step(ps, kDt);
+    const double t = (n + 1) * kDt;
+    if (t < h.valve_delay - 1e-12) EXPECT_EQ(w.pressure(), 0.0);
+    if (t < h.valve_delay + t_up - kDt) EXPECT_LT(w.pressure(), up - h.pressure_band);  // no faster than the orifice
+    if (t > h.valve_delay + t_up + kDt) EXPECT_NEAR(w.pressure(), up, h.pressure_band) << t;
+  }
+  const double pa = h.accumulator_pressure;
+  const double t_down = 2.0 * (std::sqrt(up - pa) - std::sqrt(down - pa)) / k_out;
+  for (int m = 0; m * kDt < 0.3; ++m) {
+    w.track(down, ps, kDt);
+    w.step(ps, kDt);
+    const double t = (m + 1) * kDt;
+    if (t > h.valve_delay + t_down + kDt) EXPECT_NEAR(w.pressure(), down, h.pressure_band) << t;
+  }
+}
+
+TEST(HydraulicModulator, DeterministicAndFinite) {
+  auto run = [] {
+    HydraulicWheel w(spec(0.0037), 1.0e-4, kDt);
+    double acc = 0.0;
+    for (int i = 0; i < 3000; ++i) {
+      const double req = (i / 97) % 2 ? 9.0e6 : 1.0e6;
+      w.track(req, 1.5e7, kDt);
+      w.step(1.5e7, kDt);
+      acc += w.pressure();
+    }
+    return acc;
+  };
+  const double a = run(), b = run();
+  EXPECT_EQ(a, b);
+  EXPECT_TRUE(std::isfinite(a));
+}
+
+}  // namespace
+}  // namespace tl
