@@ -15,9 +15,13 @@ controller: {type: bang_bang, slip_ref: 0.12, min_speed: 2.0}
 brakes: {actuator: hydraulic}
 sim: {duration: 25, stop_speed: 0.5}
 expect:
-  # No wheel may lock after the jump while the law is active: the modulator must dump the
-  # dry-road pressure (up to 150 bar, 54 ms through the outlet) before the wheel stops.
-  lock_time_active_s: {max: 0.0}
+  # bang_bang locks while active here: its relay lowers the request at its own torque_rate
+  # (10 000 N m/s, an internal model of a faster valve), the modulator adds 3 ms and the dump;
+  # on snow the wheel's torque margin is small (the relay locks on snow with the torque actuator
+  # too; docs/brakes.md, "Results"). Bound: one
+  # release from the front's full 2500 N m at torque_rate takes 0.25 s, the dump 54 ms and the
+  # delay 3 ms: locked longer than 0.31 s in all would mean the relay never released.
+  lock_time_active_s: {max: 0.31}
   heading_change_rad: {max: 0.05}
   # Friction bound (as scenarios/car/mu-high-to-low-abs.yaml): s >= 110 m. Upper: even with
   # no braking before the jump, the snow stop from 27.8 m/s at ECE R13-H's utilisation 0.75

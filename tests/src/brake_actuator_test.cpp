@@ -6,6 +6,12 @@
 
 #include <cmath>
 #include <numbers>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tractionlab/sim/simulation.hpp"
 
 namespace tl {
 namespace {
@@ -39,7 +45,8 @@ double build_rk4(double ps, const HydraulicSpec& h, double t_end) {
   };
   const double hh = 1e-6;
   double p = 0.0;
-  for (long i = 0; i < std::lround(t_end / hh); ++i) {
+  const long n = std::lround(t_end / hh);
+  for (long i = 0; i < n; ++i) {
     const double k1 = f(p), k2 = f(p + 0.5 * hh * k1), k3 = f(p + 0.5 * hh * k2), k4 = f(p + hh * k3);
     p += hh / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
@@ -63,7 +70,7 @@ TEST(HydraulicModulator, BuildThroughTheOrificeFollowsTheAnalyticSolution) {
   HydraulicWheel w2(h, 1.0e-4, kDt);
   const long n_half = std::lround(0.5 * t_fill / kDt);
   for (long i = 0; i < n_half; ++i) w2.step(ps, kDt);  // at rest the inlet is open: build
-  EXPECT_NEAR(w2.pressure(), build_rk4(ps, h, n_half * kDt), 1e-4 * ps);
+  EXPECT_NEAR(w2.pressure(), build_rk4(ps, h, static_cast<double>(n_half) * kDt), 1e-4 * ps);
 }
 
 TEST(HydraulicModulator, HoldKeepsThePressure) {
@@ -120,8 +127,8 @@ TEST(HydraulicModulator, ValveDelayShiftsTheResponseByExactlyTheDelay) {
   for (double delay : {0.003, 0.0025}) {
     const HydraulicSpec h = spec(delay);
     HydraulicWheel w(h, 1.0e-4, kDt);
-    w.command(ValveState::Hold);  // at rest the inlet is open; close it first
-    for (int i = 0; i < 10; ++i) w.step(1.0e7, kDt);
+    w.command(ValveState::Hold);  // at rest the inlet is open; close it first (no pressure yet)
+    for (int i = 0; i < 10; ++i) w.step(0.0, kDt);
     ASSERT_EQ(w.pressure(), 0.0);
     const double t0 = w.time();
     w.command(ValveState::Build);  // takes effect at t0 + delay
@@ -130,7 +137,9 @@ TEST(HydraulicModulator, ValveDelayShiftsTheResponseByExactlyTheDelay) {
       w.step(1.0e7, kDt);
       const double since = std::max(0.0, n * kDt - delay);
       EXPECT_NEAR(w.pressure(), build_closed(0.0, 1.0e7, k, since), 1e-6 * 1.0e7) << delay << " " << n;
-      if (n * kDt < delay - 1e-12) EXPECT_EQ(w.pressure(), 0.0) << "before the valve opens";
+      if (n * kDt < delay - 1e-12) {
+        EXPECT_EQ(w.pressure(), 0.0) << "before the valve opens";
+      }
     }
     EXPECT_NEAR(w.time() - t0, 59 * kDt, 1e-12);
   }
@@ -152,8 +161,8 @@ TEST(HydraulicModulator, TorqueIsTheGainTimesThePressure) {
 TEST(HydraulicModulator, InnerLoopTracksAStepRequest) {
   const HydraulicSpec h = spec(0.003);
   HydraulicWheel w(h, 1.0e-4, kDt);
-  w.command(ValveState::Hold);
-  for (int i = 0; i < 10; ++i) w.step(1.5e7, kDt);
+  w.command(ValveState::Hold);  // closed, at 0 (the source off while the hold takes effect)
+  for (int i = 0; i < 10; ++i) w.step(0.0, kDt);
   const double ps = 1.5e7, up = 8.0e6, down = 3.0e6;
   const double k_in = k_of(h, h.inlet_diameter), k_out = k_of(h, h.outlet_diameter);
   const double t_up = 2.0 * (std::sqrt(ps) - std::sqrt(ps - up)) / k_in;  // orifice fill time, closed form
@@ -162,9 +171,15 @@ TEST(HydraulicModulator, InnerLoopTracksAStepRequest) {
     w.track(up, ps, kDt);
     w.step(ps, kDt);
     const double t = (n + 1) * kDt;
-    if (t < h.valve_delay - 1e-12) EXPECT_EQ(w.pressure(), 0.0);
-    if (t < h.valve_delay + t_up - kDt) EXPECT_LT(w.pressure(), up - h.pressure_band);  // no faster than the orifice
-    if (t > h.valve_delay + t_up + kDt) EXPECT_NEAR(w.pressure(), up, h.pressure_band) << t;
+    if (t < h.valve_delay - 1e-12) {
+      EXPECT_EQ(w.pressure(), 0.0);
+    }
+    if (t < h.valve_delay + t_up - kDt) {
+      EXPECT_LT(w.pressure(), up - h.pressure_band);  // no faster than the orifice
+    }
+    if (t > h.valve_delay + t_up + kDt) {
+      EXPECT_NEAR(w.pressure(), up, h.pressure_band) << t;
+    }
   }
   const double pa = h.accumulator_pressure;
   const double t_down = 2.0 * (std::sqrt(up - pa) - std::sqrt(down - pa)) / k_out;
@@ -172,7 +187,9 @@ TEST(HydraulicModulator, InnerLoopTracksAStepRequest) {
     w.track(down, ps, kDt);
     w.step(ps, kDt);
     const double t = (m + 1) * kDt;
-    if (t > h.valve_delay + t_down + kDt) EXPECT_NEAR(w.pressure(), down, h.pressure_band) << t;
+    if (t > h.valve_delay + t_down + kDt) {
+      EXPECT_NEAR(w.pressure(), down, h.pressure_band) << t;
+    }
   }
 }
 
@@ -191,6 +208,108 @@ TEST(HydraulicModulator, DeterministicAndFinite) {
   const double a = run(), b = run();
   EXPECT_EQ(a, b);
   EXPECT_TRUE(std::isfinite(a));
+}
+
+
+// ---- In the simulation (brakes.actuator: hydraulic) ----
+
+struct Csv {
+  std::vector<std::string> head;
+  std::vector<std::vector<double>> rows;
+  std::size_t col(const std::string& n) const {
+    for (std::size_t i = 0; i < head.size(); ++i)
+      if (head[i] == n) return i;
+    return head.size();
+  }
+};
+
+Csv run_csv(const std::string& rel, const std::vector<std::string>& sets, RunResult* res = nullptr) {
+  std::vector<Override> ov;
+  for (const auto& s : sets) ov.push_back(parse_override(s));
+  const Scenario sc = load_scenario(std::string(TL_SOURCE_DIR) + "/scenarios/" + rel, ov);
+  std::ostringstream out;
+  Simulation sim(sc, &out);
+  sim.run();
+  if (res) *res = sim.result();
+  std::istringstream in(out.str());
+  Csv c;
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream h(line);
+  while (std::getline(h, cell, ',')) c.head.push_back(cell);
+  while (std::getline(in, line)) {
+    std::vector<double> r;
+    std::istringstream l(line);
+    while (std::getline(l, cell, ',')) r.push_back(std::stod(cell));
+    c.rows.push_back(r);
+  }
+  return c;
+}
+
+TEST(HydraulicSimulation, ColumnsOnlyWithTheHydraulicActuator) {
+  const Csv t = run_csv("paper/elhadri-braking.yaml", {"sim.duration=0.01"});
+  EXPECT_EQ(t.col("w0_pressure"), t.head.size());
+  const Csv h = run_csv("paper/elhadri-braking.yaml", {"sim.duration=0.01", "brakes.actuator=hydraulic"});
+  ASSERT_EQ(h.head.size(), t.head.size() + 4);
+  EXPECT_EQ(h.head[t.head.size()], "w0_pressure");
+  EXPECT_EQ(h.head.back(), "w0_accumulator_volume");
+}
+
+// The wheel's torque is K p with K = max_brake_torque / max_pressure, the master
+// cylinder is demand / K, and the rule-based law drives the valves through all
+// three states.
+TEST(HydraulicSimulation, QuarterCarTorqueIsGainTimesPressureAndRuleBasedSetsValves) {
+  RunResult res;
+  const Csv c = run_csv("paper/elhadri-braking.yaml",
+                        {"brakes.actuator=hydraulic", "controller={type: rule_based, slip_ref: 0.15}"}, &res);
+  const double k = 5000.0 / 1.5e7;  // the paper's vehicle.max_brake_torque over the default max_pressure
+  const std::size_t p = c.col("w0_pressure"), tq = c.col("w0_torque"), dem = c.col("w0_brake_demand"),
+                    src = c.col("w0_pressure_source"), v = c.col("w0_valve"), act = c.col("w0_active");
+  ASSERT_LT(v, c.head.size());
+  std::set<int> seen;
+  for (const auto& r : c.rows) {
+    // Brake only: w0_torque = -K p while the wheel rolls (a wheel at rest takes only the
+    // friction torque that holds it, at most K p).
+    if (r[c.col("w0_speed")] > 0.5) {
+      EXPECT_NEAR(-r[tq], k * r[p], 1e-9 * (1.0 + std::abs(r[tq])));
+    }
+    EXPECT_LE(-r[tq], k * r[p] + 1e-9 * (1.0 + std::abs(r[tq])));
+    EXPECT_NEAR(r[src], r[dem] / k, 1e-6 * (1.0 + r[src]));
+    EXPECT_LE(r[p], r[src] + 1e-6);  // never above the master cylinder (no TCS here)
+    if (r[act] > 0.5) seen.insert(static_cast<int>(r[v]));
+  }
+  EXPECT_EQ(seen, (std::set<int>{-1, 0, 1}));
+  EXPECT_EQ(res.metrics.at("lock_time_active_s").value_or(-1.0), 0.0);
+}
+
+// TCS through the brakes on the car: with no pedal the pump builds pressure on a
+// spinning driven wheel.
+TEST(HydraulicSimulation, TcsBuildsPressureWithoutThePedal) {
+  const Csv c = run_csv("car/tcs-launch-split-mu.yaml", {"brakes.actuator=hydraulic", "sim.duration=2"});
+  double pmax = 0.0;
+  bool pump = false;
+  for (const auto& r : c.rows)
+    for (int w = 0; w < 2; ++w) {
+      pmax = std::max(pmax, r[c.col("w" + std::to_string(w) + "_pressure")]);
+      pump = pump || r[c.col("w" + std::to_string(w) + "_pressure_source")] == 1.5e7;
+      EXPECT_EQ(r[c.col("w" + std::to_string(w) + "_brake_demand")], 0.0);
+    }
+  EXPECT_TRUE(pump);
+  EXPECT_GT(pmax, 1.0e5);
+}
+
+TEST(HydraulicSimulation, LagOrRateLimitWithTheModulatorIsRefused) {
+  EXPECT_THROW(load_scenario(std::string(TL_SOURCE_DIR) + "/scenarios/car/straight-dry-abs.yaml",
+                             {parse_override("brakes.actuator=hydraulic"), parse_override("vehicle.brakes.lag=0.01")}),
+               ScenarioError);
+  EXPECT_NO_THROW(load_scenario(std::string(TL_SOURCE_DIR) + "/scenarios/car/straight-dry-abs.yaml",
+                                {parse_override("vehicle.brakes.lag=0.01")}));
+}
+
+TEST(HydraulicSimulation, Deterministic) {
+  const Csv a = run_csv("hydraulic/car-dry-rule-based.yaml", {"sim.duration=1.5"});
+  const Csv b = run_csv("hydraulic/car-dry-rule-based.yaml", {"sim.duration=1.5"});
+  EXPECT_EQ(a.rows, b.rows);
 }
 
 }  // namespace
