@@ -60,6 +60,9 @@ TEST(HotPath, QuarterCarStepsAllocateNothing) {
 TEST(HotPath, CarStepsAllocateNothing) {
   EXPECT_EQ(allocations_in_steps("car/straight-dry-abs.yaml", {}, 100, 3000), 0);
   EXPECT_EQ(allocations_in_steps("car/turn-brake-abs.yaml", {}, 100, 3000), 0);
+  // The hydraulic modulator: its valve events live in storage reserved at construction.
+  EXPECT_EQ(allocations_in_steps("car/straight-dry-abs.yaml", {"brakes.actuator=hydraulic"}, 100, 3000), 0);
+  EXPECT_EQ(allocations_in_steps("hydraulic/car-dry-rule-based.yaml", {}, 100, 3000), 0);
 }
 
 }  // namespace
