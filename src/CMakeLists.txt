@@ -33,6 +33,7 @@ add_library(tl_core
   sim/metric_table.cpp
   sim/sensors.cpp
   sim/simulation.cpp
+  sim/brake_actuator.cpp
   io/atomic_file.cpp
   io/format.cpp
   io/process.cpp

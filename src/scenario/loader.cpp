@@ -356,6 +356,8 @@ Scenario load_scenario_text(const std::string& text, const std::string& file, co
     fr.read_section(root["sensors"], "sensors", [&] { describe(fr, sc.sensors); });
     sc.sensors.enabled = true;
   }
+  if (root["brakes"]) fr.read_section(root["brakes"], "brakes", [&] { describe(fr, sc.brakes); });
+  check_brakes(r, root, sc);
 
   const YAML::Node s = r.required(root, "", "sim");
   fr.read_section(s, "sim", [&] { describe(fr, sc.sim); });

@@ -17,6 +17,7 @@
 #include "tractionlab/sim/sensors.hpp"
 #include "tractionlab/plant/plant.hpp"
 #include "tractionlab/scenario/scenario.hpp"
+#include "tractionlab/sim/brake_actuator.hpp"
 
 namespace tl {
 
@@ -70,6 +71,8 @@ class Simulation {
   void write_header();
   void fail_non_finite(const std::string& what);
   void write_row();
+  /// brakes.actuator: hydraulic: act_'s brake torques through each wheel's modulator.
+  void actuate_hydraulic(double dt);
 
   Scenario sc_;
   std::unique_ptr<Plant> plant_;
@@ -101,6 +104,8 @@ class Simulation {
   std::deque<Pending> pending_;
   long delay_steps_ = 0;
   std::size_t columns_ = 0;
+  std::vector<HydraulicWheel> hyd_;  // brakes.actuator: hydraulic, one per wheel; empty: torque
+  std::vector<double> hyd_source_;   // each inlet's source pressure on the last step, Pa
 };
 
 /// Compare metrics with the scenario's bounds.
