@@ -5,9 +5,12 @@
 #                                              CLI for --frames/--video, found relative
 #                                              to the executable: src/cli/frames_loader.cpp)
 #   LIBDIR/libtl_tire.a, libtl_controllers.a, libtl_core.a
-#   INCLUDEDIR/tractionlab/...                 the public headers (tire, controllers, core)
+#   INCLUDEDIR/tractionlab/...                 the public headers (tire, controllers, core;
+#                                              controller_plugin.h, the plugin ABI in C)
+#   LIBDIR/tractionlab/plugins/libpi_slip.so   the example plugin (a scenario's `library: pi_slip`)
 #   LIBDIR/cmake/tractionlab/                  the CMake package: find_package(tractionlab)
-#                                              gives tractionlab::core, ::tire, ::controllers
+#                                              gives tractionlab::core, ::tire, ::controllers,
+#                                              ::plugin_api (the plugin header only; a C project may use it)
 #
 # The HUD font is not copied: the renderer reads the Debian package's file at the
 # absolute path TL_RENDER_FONT (fonts-dejavu-core, a run-time dependency like
@@ -29,6 +32,8 @@ set_target_properties(tl_controllers PROPERTIES EXPORT_NAME controllers)
 # part of its exported link interface, so the (empty outside the build) target is
 # exported too.
 set_target_properties(tl_warnings PROPERTIES EXPORT_NAME warnings)
+# The plugin ABI (header only): tractionlab::plugin_api, for a plugin built out of tree.
+set_target_properties(tl_plugin_api PROPERTIES EXPORT_NAME plugin_api)
 
 # LTO objects (LLVM bitcode, GCC's GIMPLE) in the archives: a consumer's link must be
 # an LTO link by the same compiler (tractionlabConfig.cmake checks the compiler).
@@ -40,12 +45,12 @@ if(CMAKE_INTERPROCEDURAL_OPTIMIZATION)
   endforeach()
 endif()
 
-install(TARGETS tl_core tl_tire tl_controllers tl_warnings EXPORT tractionlabTargets
+install(TARGETS tl_core tl_tire tl_controllers tl_warnings tl_plugin_api EXPORT tractionlabTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/tire/include/" "${PROJECT_SOURCE_DIR}/controllers/include/"
                   "${PROJECT_SOURCE_DIR}/src/include/"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.hpp")
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
 
 install(TARGETS tractionlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TL_ENABLE_RENDER)

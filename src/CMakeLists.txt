@@ -88,6 +88,11 @@ endif()
 set_property(TARGET tl_core PROPERTY INTERFACE_INCLUDE_DIRECTORIES
              "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_compile_features(tl_core PUBLIC cxx_std_20)
+# A scenario's `library: NAME` is searched (after TRACTIONLAB_PLUGIN_PATH) in the
+# executable's folder's plugins/ (the build tree) and in LIBDIR/tractionlab/plugins
+# relative to it (an install): src/scenario/loader.cpp find_plugin.
+file(RELATIVE_PATH _tl_plugins_rel "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}/tractionlab/plugins")
+set_source_files_properties(scenario/loader.cpp PROPERTIES COMPILE_DEFINITIONS TL_PLUGIN_INSTALL_RELDIR="${_tl_plugins_rel}")
 # An installed CLI finds the frames module in LIBDIR/tractionlab, relative to its own folder.
 if(TL_ENABLE_RENDER)
   file(RELATIVE_PATH _tl_frames_rel "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}/tractionlab")

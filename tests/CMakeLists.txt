@@ -70,3 +70,4 @@ if(TL_ENABLE_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt
 endif()
 
 add_subdirectory(sweep)
+add_subdirectory(cli/plugins)

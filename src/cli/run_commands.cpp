@@ -198,6 +198,11 @@ int cmd_compare(const Args& a, const Scenario& base) {
     subdirs = {"on", "off"};
   } else {
     for (const auto& c : a.controllers) {
+      // A plugin is the scenario's (controller.library, params: loaded and checked by the loader).
+      if (*controller_named(c) == ControllerType::Plugin && (!base.controller.plugin || (base.car() && !base.controller_rear.plugin)))
+        throw InputError(base.file + ": --controllers plugin: the scenario names no plugin library for " +
+                         (base.controller.plugin ? "the rear axle" : "its controller") +
+                         " (expected controller.library: PATH.so with controller.type plugin or none)");
       scs.push_back(with_type(*controller_named(c)));
       labels.push_back(c);
       subdirs.push_back(c);

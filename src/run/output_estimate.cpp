@@ -13,7 +13,10 @@ namespace tl {
 std::size_t csv_columns(const Scenario& sc) {
   constexpr std::size_t kWheel = 15, kCarWheel = 3, kCarBody = 9;  // kWheelColumns, kCarWheelColumns, y..roll
   const std::size_t n = sc.car() ? 4 : 1;
-  return 3 + n * kWheel + 1 + (sc.car() ? kCarBody + n * kCarWheel : 0);
+  // A plugin's diagnostics: one column each per wheel it runs on.
+  auto diag_of = [](const ControllerSpec& cs) { return cs.type == ControllerType::Plugin ? cs.plugin_diagnostics : 0; };
+  const std::size_t diag = sc.car() ? 2 * (diag_of(sc.controller) + diag_of(sc.controller_rear)) : diag_of(sc.controller);
+  return 3 + n * kWheel + 1 + (sc.car() ? kCarBody + n * kCarWheel : 0) + diag;
 }
 
 double csv_rows(const Scenario& sc) {

@@ -113,4 +113,26 @@ int FieldReader::whole_value(const YAML::Node& n, const std::string& p, double l
   return static_cast<int>(v);
 }
 
+// A plugin's parameters: at most 64, each NAME ([A-Za-z_][A-Za-z0-9_]*, at most 63
+// characters, so that --set controller.params.NAME=... can name it) to a scalar
+// (a number or a text of at most 4096 bytes), kept as written.
+void FieldReader::read_params(const YAML::Node& n, const std::string& p, std::map<std::string, std::string>& x) const {
+  if (!n.IsMap()) r_.fail(n, p, "'" + p + "' must be a mapping of NAME: number or text");
+  if (n.size() > 64) r_.fail(n, p, "'" + p + "' has " + std::to_string(n.size()) + " entries (expected at most 64)");
+  x.clear();
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const YAML::Node k = it->first, val = it->second;
+    const std::string name = k.IsScalar() ? k.Scalar() : std::string();
+    bool ok = !name.empty() && name.size() <= 63 && !(name[0] >= '0' && name[0] <= '9');
+    for (char c : name) ok = ok && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_');
+    if (!ok) r_.fail(k, p, "'" + p + "': a parameter name must be 1 to 63 characters of A-Z, a-z, 0-9, _, not starting with a digit");
+    const std::string kp = p + "." + name;
+    if (x.count(name)) r_.fail(k, kp, "'" + kp + "' is given twice (expected each parameter once)");
+    if (!val.IsScalar() || val.Scalar().empty())  // (null, ~ and an empty value are YAML nulls, not scalars)
+      r_.fail(val, kp, "'" + kp + "' must be a number or a text (expected NAME: VALUE, e.g. kp: 0.8)");
+    if (val.Scalar().size() > 4096) r_.fail(val, kp, "'" + kp + "' is longer than 4096 bytes");
+    x[name] = val.Scalar();
+  }
+}
+
 }  // namespace tl

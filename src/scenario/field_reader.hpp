@@ -203,6 +203,10 @@ class FieldReader {
   void whole(const char* key, I& x, double lo, double hi, const char* noun, bool positive_first, const char*, const char*) {
     field(key, [&](const YAML::Node& n, const std::string& p) { x = whole_value(n, p, lo, hi, noun, positive_first); });
   }
+  /// A mapping NAME: number or text (a plugin's params): the values as written.
+  void params(const char* key, std::map<std::string, std::string>& x, const char*) {
+    field(key, [&](const YAML::Node& n, const std::string& p) { read_params(n, p, x); });
+  }
   /// Keys the loader reads itself (their rows are in the schema for the docs).
   void custom(const char* key, const char*, const char*, const char*, const char*) {
     take_req();
@@ -265,6 +269,7 @@ class FieldReader {
   void sched(const char* key, Schedule& x, Schedule::Kind kind, bool pos, bool nonneg) {
     field(key, [&](const YAML::Node& n, const std::string& p) { x = r_.schedule(n, p, kind, pos, nonneg); });
   }
+  void read_params(const YAML::Node& n, const std::string& p, std::map<std::string, std::string>& x) const;
   int whole_value(const YAML::Node& n, const std::string& p, double lo, double hi, const char* noun, bool positive_first) const;
 
   const Reader& r_;

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include "presets.hpp"
 #include "reader.hpp"
 #include "rules.hpp"
+#include "tractionlab/controllers/plugin.hpp"
 #include "tractionlab/scenario/registry.hpp"
 #include "tractionlab/scenario/schema.hpp"
 #include "tractionlab/sim/metrics.hpp"
@@ -119,7 +121,15 @@ void read_areas(const Reader& r, const YAML::Node& rd, Road& road) {
   }
 }
 
-void read_controller(const Reader& r, const YAML::Node& c, Scenario& sc) {
+// Where a controller section's plugin keys were written (for the plugin's messages).
+struct PluginNodes {
+  YAML::Node section, library, params;  // library, params: only where has_library, has_params
+  bool has_library = false, has_params = false;
+  std::string path = "controller";
+  const YAML::Node& library_or_section() const { return has_library ? library : section; }
+};
+
+void read_controller(const Reader& r, const YAML::Node& c, Scenario& sc, PluginNodes& front, PluginNodes& rear) {
   const unsigned model = sc.car() ? kCar : kQuarterCar;
   std::vector<std::string> type_names;
   for (const auto& row : controller_names()) type_names.push_back(row.name);
@@ -133,13 +143,101 @@ void read_controller(const Reader& r, const YAML::Node& c, Scenario& sc) {
     fr.read_section(n, P, [&] { describe(fr, cs); }, extra);
     if (top && n["rate"]) cs.rate = r.positive(n["rate"], P + ".rate");
   };
+  auto nodes = [&](const YAML::Node& n, const std::string& P, PluginNodes& pn) {
+    pn.section = n;
+    pn.path = P;
+    if (n["library"]) pn.library = n["library"], pn.has_library = true;
+    if (n["params"]) pn.params = n["params"], pn.has_params = true;
+  };
   parse(c, "controller", sc.controller, true);
+  nodes(c, "controller", front);
+  rear = front;
   sc.controller_rear = sc.controller;
   if ((c["front"] || c["rear"]) && !sc.car())
     r.fail(c["front"] ? c["front"] : c["rear"], "controller.front", "per-axle controllers (controller.front, controller.rear) need vehicle.model: car");
   for (ControllerSpec* cs : {&sc.controller, &sc.controller_rear}) cs->rate = sc.controller.rate;
-  if (c["front"]) parse(c["front"], "controller.front", sc.controller, false);
-  if (c["rear"]) parse(c["rear"], "controller.rear", sc.controller_rear, false);
+  if (c["front"]) parse(c["front"], "controller.front", sc.controller, false), nodes(c["front"], "controller.front", front);
+  if (c["rear"]) parse(c["rear"], "controller.rear", sc.controller_rear, false), nodes(c["rear"], "controller.rear", rear);
+}
+
+// The plugin library a scenario names: a path (with a '/') relative to the scenario's
+// folder; a bare name (NAME, NAME.so or libNAME.so) in the scenario's folder, then in
+// each folder of TRACTIONLAB_PLUGIN_PATH, then in the plugin folders of this
+// executable (build tree: its folder's plugins/; install: LIBDIR/tractionlab/plugins).
+std::string find_plugin(const Reader& r, const PluginNodes& pn, const std::string& lib) {
+  namespace fs = std::filesystem;
+  const std::string key = pn.path + ".library";
+  const YAML::Node& at = pn.library_or_section();
+  if (lib.empty())
+    r.fail(at, key, "'" + key + "' is required with type plugin (expected the plugin's shared library: a path relative to "
+                    "the scenario, or a name searched in TRACTIONLAB_PLUGIN_PATH; docs/plugins.md)");
+  const fs::path here = fs::path(r.file()).parent_path();
+  if (lib.find('/') != std::string::npos) {
+    fs::path p(lib);
+    if (p.is_relative()) p = here / p;
+    return p.lexically_normal().string();
+  }
+  std::vector<fs::path> dirs{here.empty() ? fs::path(".") : here};
+  if (const char* env = std::getenv("TRACTIONLAB_PLUGIN_PATH")) {
+    std::string list = env;
+    for (std::size_t from = 0; from <= list.size();) {
+      const std::size_t colon = std::min(list.find(':', from), list.size());
+      if (colon > from) dirs.emplace_back(list.substr(from, colon - from));
+      from = colon + 1;
+    }
+  }
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    dirs.push_back(exe.parent_path() / "plugins");
+#ifdef TL_PLUGIN_INSTALL_RELDIR
+    dirs.push_back((exe.parent_path() / TL_PLUGIN_INSTALL_RELDIR).lexically_normal());
+#endif
+  }
+  std::vector<std::string> names{lib};
+  if (lib.size() < 3 || lib.compare(lib.size() - 3, 3, ".so") != 0) names = {lib + ".so", "lib" + lib + ".so"};
+  std::string tried;
+  for (const auto& d : dirs) {
+    for (const auto& n : names) {
+      const fs::path p = (d / n).lexically_normal();
+      if (fs::is_regular_file(p, ec)) return p.string();
+    }
+    tried += (tried.empty() ? "" : ", ") + d.string();
+  }
+  r.fail(at, key, "'" + key + "': no plugin library " + names.front() + (names.size() > 1 ? " or " + names.back() : "") +
+                  " in " + tried + " (expected a path relative to the scenario, or a name in a folder of TRACTIONLAB_PLUGIN_PATH)");
+}
+
+// Loads each axle's plugin and creates (then destroys) an instance per wheel, so that
+// a missing library, a bad ABI or parameters the plugin refuses are bad input now,
+// before anything is written. A library given with type none is loaded too (compare
+// --controllers plugin, a sweep's arm off).
+void load_plugins(const Reader& r, Scenario& sc, const PluginNodes& front, const PluginNodes& rear) {
+  const int n = sc.car() ? 4 : 1;
+  for (int axle = 0; axle < (sc.car() ? 2 : 1); ++axle) {
+    ControllerSpec& cs = axle == 0 ? sc.controller : sc.controller_rear;
+    const PluginNodes& pn = axle == 0 ? front : rear;
+    if (cs.type != ControllerType::Plugin && (cs.type != ControllerType::None || cs.library.empty())) continue;
+    const std::string key = pn.path + ".library";
+    const std::string path = find_plugin(r, pn, cs.library);
+    try {
+      cs.plugin = ctrl::PluginLibrary::open(path);
+    } catch (const ctrl::PluginError& e) {
+      r.fail(pn.library_or_section(), key, "'" + key + "': " + e.what());
+    }
+    const int first = sc.car() ? 2 * axle : 0, last = sc.car() ? first + 2 : n;
+    for (int w = first; w < last; ++w) {
+      try {
+        const ctrl::PluginController probe(cs.plugin, plugin_setup(sc, cs, w));
+        cs.plugin_diagnostics = probe.diagnostic_names().size();
+      } catch (const ctrl::PluginError& e) {
+        const std::string pk = pn.has_params ? pn.path + ".params" : key;
+        r.fail(pn.has_params ? pn.params : pn.library_or_section(), pk, "'" + pk + "': " + e.what());
+      }
+    }
+  }
+  // The rear axle inherits the front's library: the same handle.
+  if (!sc.car()) sc.controller_rear = sc.controller;
 }
 
 void read_expect(const Reader& r, const YAML::Node& e, const std::string& file, Scenario& sc) {
@@ -345,7 +443,8 @@ Scenario load_scenario_text(const std::string& text, const std::string& file, co
   }
   check_driver(r, d, sc);
 
-  if (root["controller"]) read_controller(r, root["controller"], sc);
+  PluginNodes plugin_front, plugin_rear;
+  if (root["controller"]) read_controller(r, root["controller"], sc, plugin_front, plugin_rear);
   else sc.controller_rear = sc.controller;
 
   const YAML::Node s = r.required(root, "", "sim");
@@ -359,6 +458,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& file, co
   if (root["expect"]) read_expect(r, root["expect"], file, sc);
 
   derive(sc);
+  load_plugins(r, sc, plugin_front, plugin_rear);  // last: every other key is checked before a plugin's code runs
   return sc;
 }
 

@@ -116,6 +116,7 @@ class Lister {
     add(k, "whole number", u, m, num(x), "[" + num(lo) + ", " + num(hi) + "]", lo, hi);
   }
   void custom(const char* k, const char* kind, const char* u, const char* d, const char* m) { add(k, kind, u, m, d); }
+  void params(const char* k, std::map<std::string, std::string>&, const char* m) { add(k, "mapping of NAME: number or text", "", m, "{}"); }
 
  private:
   static std::string sched(const Schedule& s) { return s.points.size() == 1 ? num(s.points[0].second) : ""; }

@@ -81,6 +81,16 @@ class Validator {
     if (v && !(*v >= lo && *v <= hi)) fail(k, "'" + path(k) + "' must be a whole number in [" + show(lo) + ", " + show(hi) + "]");
   }
   void custom(const char*, const char*, const char*, const char*, const char*) {}
+  void params(const char* k, std::map<std::string, std::string>& x, const char*) {
+    if (x.size() > 64) fail(k, "'" + path(k) + "' has " + std::to_string(x.size()) + " entries (expected at most 64)");
+    for (const auto& [name, val] : x) {
+      bool ok = !name.empty() && name.size() <= 63 && !(name[0] >= '0' && name[0] <= '9');
+      for (char c : name) ok = ok && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_');
+      if (!ok) fail(k, "'" + path(k) + "': the parameter name '" + name + "' must be 1 to 63 characters of A-Z, a-z, 0-9, _, not starting with a digit");
+      if (val.empty() || val.size() > 4096 || val.find('\0') != std::string::npos)
+        fail(k, "'" + path(k) + "." + name + "' must be a number or a text of 1 to 4096 bytes without NUL");
+    }
+  }
 
  private:
   std::string path(const std::string& key) const {
@@ -112,7 +122,13 @@ void validate(const Scenario& in) {
   const Reader r(sc.file.empty() ? std::string("(scenario built in code)") : sc.file + " (as built in code)", {});
   Validator v(r, sc.car() ? kCar : kQuarterCar);
   describe(v, sc);
-  for (ControllerSpec* cs : {&sc.controller, &sc.controller_rear}) v.section("controller", "", [&] { describe(v, *cs); });
+  for (ControllerSpec* cs : {&sc.controller, &sc.controller_rear}) {
+    v.section("controller", "", [&] { describe(v, *cs); });
+    if (cs->type == ControllerType::Plugin && !cs->plugin)
+      r.fail(YAML::Node(), "controller.library",
+             "'controller.library': type plugin without a loaded library (expected ControllerSpec::plugin = "
+             "ctrl::PluginLibrary::open(path), or a scenario loaded from a file)");
+  }
   // The rules read nodes for their locations: an empty tree of the sections they look at.
   YAML::Node none(YAML::NodeType::Map);
   for (const char* k : {"vehicle", "sim", "controller", "render"}) none[k] = YAML::Node(YAML::NodeType::Map);

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "tractionlab/controllers/plugin.hpp"
 #include "tractionlab/scenario/registry.hpp"
 
 namespace tl {
@@ -24,7 +25,7 @@ const ControllerSpec& controller_spec(const Scenario& sc, int wheel) {
 
 std::unique_ptr<ctrl::WheelController> make_controller(const Scenario& sc, int wheel) {
   const ControllerSpec& cs = controller_spec(sc, wheel);
-  return controller_row(cs.type).make(sc, cs);
+  return controller_row(cs.type).make(sc, cs, wheel);
 }
 
 Simulation::Simulation(const Scenario& sc, std::ostream* csv)
@@ -38,6 +39,11 @@ Simulation::Simulation(const Scenario& sc, std::ostream* csv)
   const std::size_t n = plant_->state().wheels.size();
   car_ = n > 1;
   for (std::size_t i = 0; i < n; ++i) ctrl_.push_back(make_controller(sc_, static_cast<int>(i)));
+  // A plugin's named diagnostics: extra CSV columns, only where one declares some.
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto* p = dynamic_cast<const ctrl::PluginController*>(ctrl_[i].get());
+    diag_.push_back(p && !p->diagnostic_names().empty() ? p : nullptr);
+  }
   cmd_.resize(n);
   act_.resize(n);
   sample_.wheels.resize(n);
@@ -67,6 +73,9 @@ void Simulation::write_header() {
     for (std::size_t i = 0; i < n; ++i)
       for (const char* c : kCarWheelColumns) h += ",w" + std::to_string(i) + "_" + c;
   }
+  for (std::size_t i = 0; i < n; ++i)
+    if (diag_[i])
+      for (const auto& d : diag_[i]->diagnostic_names()) h += ",w" + std::to_string(i) + "_plugin_" + d;
   *csv_ << h << '\n';
   columns_ = static_cast<std::size_t>(std::count(h.begin(), h.end(), ',')) + 1;
 }
@@ -119,6 +128,9 @@ void Simulation::write_row() {
       col(w.steer);
     }
   }
+  for (const ctrl::PluginController* p : diag_)
+    if (p)
+      for (std::size_t j = 0; j < p->diagnostic_names().size(); ++j) col(p->diagnostics()[j]);
   assert(k == columns_);
   writer_->commit();
 }

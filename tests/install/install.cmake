@@ -1,7 +1,12 @@
-# Run as: cmake -DBUILD=... -DSRC=... -DWORK=... -DCXX=... -DBUILD_TYPE=... -DFLAGS=... -DRENDER=ON|OFF -P install.cmake
+# Run as: cmake -DBUILD=... -DSRC=... -DWORK=... -DCXX=... -DCC=... -DBUILD_TYPE=... -DFLAGS=... -DRENDER=ON|OFF -P install.cmake
 # 1. cmake --install BUILD --prefix WORK/prefix (the already built tree; nothing is rebuilt)
 # 2. configure and build tests/install/consumer against it (find_package(tractionlab)), run it
-# 3. the installed CLI: `run --frames` of a short paper run finds the installed
+# 3. the example plugin controllers/examples/pi_slip built out of tree, a C project
+#    with find_package(tractionlab) (tractionlab::plugin_api); the installed CLI runs
+#    scenarios/plugin/pi-slip-dry.yaml with the installed example plugin (found by its
+#    bare name in PREFIX/LIBDIR/tractionlab/plugins) and with the out-of-tree build:
+#    the same time series, byte for byte
+# 4. the installed CLI: `run --frames` of a short paper run finds the installed
 #    frames module (nothing beside PREFIX/bin/tractionlab) and the font
 file(REMOVE_RECURSE "${WORK}")
 set(PREFIX "${WORK}/prefix")
@@ -17,7 +22,8 @@ endfunction()
 tl_step("install" "${CMAKE_COMMAND}" --install "${BUILD}" --prefix "${PREFIX}")
 
 foreach(f bin/tractionlab include/tractionlab/scenario/scenario.hpp include/tractionlab/sim/simulation.hpp
-          include/tractionlab/tire/magic_formula.hpp include/tractionlab/controllers/controller.hpp)
+          include/tractionlab/tire/magic_formula.hpp include/tractionlab/controllers/controller.hpp
+          include/tractionlab/controller_plugin.h include/tractionlab/controllers/plugin.hpp)
   if(NOT EXISTS "${PREFIX}/${f}")
     message(FATAL_ERROR "not installed: ${PREFIX}/${f}")
   endif()
@@ -41,6 +47,28 @@ tl_step("consumer configure" "${CMAKE_COMMAND}" -S "${SRC}/tests/install/consume
 tl_step("consumer build" "${CMAKE_COMMAND}" --build "${WORK}/consumer")
 tl_step("consumer run" "${WORK}/consumer/consumer" "${SRC}/scenarios/paper/elhadri-braking.yaml")
 message(STATUS "consumer: ${out}")
+
+# The plugin, out of tree: a C-only project (no C++ compiler given) against the prefix.
+tl_step("plugin configure" "${CMAKE_COMMAND}" -S "${SRC}/controllers/examples/pi_slip" -B "${WORK}/pi_slip"
+        "-DCMAKE_PREFIX_PATH=${PREFIX}" "-DCMAKE_C_COMPILER=${CC}" "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}"
+        "-DCMAKE_C_FLAGS=${FLAGS}" "-DCMAKE_MODULE_LINKER_FLAGS=${FLAGS}")
+tl_step("plugin build" "${CMAKE_COMMAND}" --build "${WORK}/pi_slip")
+file(GLOB oot_plugin "${WORK}/pi_slip/libpi_slip.so")
+file(GLOB_RECURSE installed_plugin "${PREFIX}/*/tractionlab/plugins/libpi_slip.so")
+if(NOT oot_plugin OR NOT installed_plugin)
+  message(FATAL_ERROR "plugin: out of tree '${oot_plugin}', installed '${installed_plugin}' (expected both libpi_slip.so)")
+endif()
+set(PI_SCN "${SRC}/scenarios/plugin/pi-slip-dry.yaml")
+set(ENV{TRACTIONLAB_PLUGIN_PATH} "")
+tl_step("installed CLI, installed plugin" "${PREFIX}/bin/tractionlab" run "${PI_SCN}" --out "${WORK}/pi-installed" --quiet)
+tl_step("installed CLI, out-of-tree plugin" "${PREFIX}/bin/tractionlab" run "${PI_SCN}" --out "${WORK}/pi-oot" --quiet
+        --set "controller.library=${oot_plugin}")
+execute_process(COMMAND "${CMAKE_COMMAND}" -E compare_files "${WORK}/pi-installed/timeseries.csv" "${WORK}/pi-oot/timeseries.csv"
+                RESULT_VARIABLE differ)
+if(differ)
+  message(FATAL_ERROR "plugin: the out-of-tree pi_slip gives another time series than the installed one")
+endif()
+message(STATUS "plugin: pi_slip built out of tree and run by the installed CLI")
 
 if(RENDER)
   if(EXISTS "${PREFIX}/bin/libtractionlab_frames.so")

@@ -17,7 +17,7 @@ namespace tl {
 // the registries (scenario/registry.hpp): one row each.
 enum class VehicleModel { QuarterCar, Car };
 enum class PlantKind { Bullet, BulletHinge, Reference };
-enum class ControllerType { None, AdaptiveSmc, BangBang, RuleBased };
+enum class ControllerType { None, AdaptiveSmc, BangBang, RuleBased, Plugin };
 enum class TcsActuator { Brake, Engine };
 enum class Driveline { Fwd, Rwd, Awd };
 enum class WheelJoint { Lean, Generic6Dof };

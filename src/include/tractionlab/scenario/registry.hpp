@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "tractionlab/controllers/controller.hpp"
+#include "tractionlab/controllers/plugin.hpp"
 #include "tractionlab/plant/plant.hpp"
 #include "tractionlab/scenario/scenario.hpp"
 
@@ -27,7 +28,7 @@ struct ControllerRow {
   const char* name;
   ControllerType type;
   const char* meaning;
-  std::unique_ptr<ctrl::WheelController> (*make)(const Scenario&, const ControllerSpec&);
+  std::unique_ptr<ctrl::WheelController> (*make)(const Scenario&, const ControllerSpec&, int wheel);
 };
 
 std::span<const PlantRow> plants();
@@ -36,7 +37,9 @@ const PlantRow& plant_row(PlantKind k);
 const ControllerRow& controller_row(ControllerType t);
 /// The controller type a name (as written in a scenario or --controllers) names.
 std::optional<ControllerType> controller_named(std::string_view name);
-/// "none, adaptive_smc, bang_bang, rule_based".
+/// What a plugin instance for `wheel` is created with (the scenario's vehicle, rate and params).
+ctrl::PluginSetup plugin_setup(const Scenario& sc, const ControllerSpec& cs, int wheel);
+/// "none, adaptive_smc, bang_bang, rule_based, plugin".
 std::string controller_list(const char* sep = ", ");
 
 }  // namespace tl

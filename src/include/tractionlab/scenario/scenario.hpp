@@ -22,6 +22,10 @@
 #include "tractionlab/scenario/tire_spec.hpp"
 #include "tractionlab/scenario/vehicle_spec.hpp"
 
+namespace tl::ctrl {
+class PluginLibrary;  // tractionlab/controllers/plugin.hpp
+}
+
 namespace tl {
 
 class ScenarioError : public std::runtime_error {
@@ -71,12 +75,16 @@ void describe_steering(V& v, DriverSpec& d) {
 }
 
 struct ControllerSpec {
-  ControllerType type = ControllerType::None;  ///< none | adaptive_smc | bang_bang | rule_based
+  ControllerType type = ControllerType::None;  ///< none | adaptive_smc | bang_bang | rule_based | plugin
   ctrl::BangBangParams bang_bang{};
   ctrl::RuleBasedAbsParams rule_based{};
   ctrl::AdaptiveSmcParams smc{};    ///< its model is filled from the vehicle and tire
   double rate = 1000.0;             ///< control ticks per second, Hz
   TcsActuator tcs_actuator = TcsActuator::Brake;  ///< car: brake (TCS brakes the spinning wheel) | engine (TCS cuts the engine torque)
+  std::string library;  ///< plugin: the shared library as written (docs/plugins.md: a path relative to the scenario, or a bare name searched)
+  std::map<std::string, std::string> params;  ///< plugin: name -> value as written (text; numbers as their YAML text)
+  std::shared_ptr<const ctrl::PluginLibrary> plugin;  ///< plugin: the library, loaded by the loader (load_plugins)
+  std::size_t plugin_diagnostics = 0;  ///< plugin: diagnostics an instance declares (extra CSV columns per wheel)
 };
 
 template <class V>
@@ -120,6 +128,10 @@ void describe(V& v, ControllerSpec& cs) {
   v.when(kCar, [&] { v.choice("tcs_actuator", cs.tcs_actuator, kTcsActuators, "how TCS acts on a spinning driven wheel"); });
   law(ControllerType::BangBang, [&] { describe(v, cs.bang_bang); });
   law(ControllerType::RuleBased, [&] { describe(v, cs.rule_based); });
+  law(ControllerType::Plugin, [&] {
+    v.text("library", cs.library, "plugin: its shared library (.so): a path relative to the scenario, or a bare name searched in TRACTIONLAB_PLUGIN_PATH and the plugin folders (docs/plugins.md)");
+    v.params("params", cs.params, "plugin: its parameters, NAME: number or text (passed to its create() as text)");
+  });
 }
 
 struct SimSpec {

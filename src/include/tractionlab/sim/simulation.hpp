@@ -16,6 +16,10 @@
 #include "tractionlab/plant/plant.hpp"
 #include "tractionlab/scenario/scenario.hpp"
 
+namespace tl::ctrl {
+class PluginController;
+}
+
 namespace tl {
 
 struct ExpectationResult {
@@ -68,6 +72,7 @@ class Simulation {
   std::unique_ptr<Plant> plant_;
   Driver driver_;
   std::vector<std::unique_ptr<ctrl::WheelController>> ctrl_;
+  std::vector<const ctrl::PluginController*> diag_;  // per wheel: a plugin with diagnostics (CSV columns), else null
   std::ostream* csv_;
   MetricAccumulator metrics_;
   std::vector<ctrl::WheelCommand> cmd_;

@@ -1,0 +1,147 @@
+// The cost of one plugin call (docs/plugins.md, issue 13: "one plugin call per wheel
+// per tick costs no more than a built-in controller's call plus a few nanoseconds").
+//
+//   cmake --build build --target tl_plugin_bench && build/bench/tl_plugin_bench [calls]
+//
+// Three controllers, each called through WheelController::update() as the simulation
+// calls it, on the same measurement sequence (a wheel near 15 % slip at 20 m/s, the
+// driver braking):
+//   builtin_pi    the pi_slip law written in C++ here, a built-in controller
+//                 (virtual call, compiled with the host, LTO);
+//   plugin_pi     the pi_slip plugin (BUILD/src/plugins/libpi_slip.so) through
+//                 PluginController: the structs copied across, an indirect call into
+//                 the library;
+//   bang_bang     a built-in of the project (another law), for scale.
+// Each is timed over `calls` calls, 7 rounds alternating the three; the report gives
+// the median and the minimum ns per call, and plugin_pi - builtin_pi (the plugin's
+// price for the same law). The machine is shared: read the minimum.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tractionlab/controllers/bang_bang.hpp"
+#include "tractionlab/controllers/plugin.hpp"
+
+namespace {
+
+using tl::ctrl::WheelCommand;
+using tl::ctrl::WheelMeasurement;
+
+// controllers/examples/pi_slip/pi_slip.c, line for line, as a built-in.
+class BuiltinPi final : public tl::ctrl::WheelController {
+ public:
+  BuiltinPi(double r, double J, double t_max) : r_(r), J_(J), t_max_(t_max) {}
+  void reset() override {
+    active_ = false;
+    integral_ = 0.0;
+  }
+  WheelCommand update(const WheelMeasurement& m, double dt) override {
+    WheelCommand c;
+    c.brake_torque = m.brake_demand;
+    c.drive_torque = m.drive_demand;
+    const double vstar = std::fmax(m.v, m.wheel_speed);
+    const double slip = vstar > 0.0 ? (m.v - m.wheel_speed) / vstar : 0.0;
+    const double cap = std::fmin(std::fmax(m.brake_demand, 0.0), t_max_);
+    diag_[0] = slip;
+    if (m.brake_demand <= 0.0 || vstar < min_speed_) {
+      active_ = false;
+    } else if (!active_ && slip > arm_ * slip_ref_) {
+      active_ = true;
+      integral_ = cap;
+    }
+    if (!active_) {
+      diag_[1] = integral_;
+      return c;
+    }
+    const double e = slip_ref_ - slip;
+    const double g = J_ * vstar / r_;
+    const double kp = 2.0 * zeta_ * omega_ * g, ki = omega_ * omega_ * g;
+    integral_ = std::fmin(std::fmax(integral_ + ki * e * dt, 0.0), cap);
+    const double u = integral_ + kp * e;
+    c.brake_torque = std::fmin(std::fmax(u, 0.0), cap);
+    c.phase = tl::ctrl::Phase::Braking;
+    c.slip_ref = slip_ref_;
+    c.control = u;
+    diag_[1] = integral_;
+    return c;
+  }
+
+ private:
+  double slip_ref_ = 0.15, omega_ = 40.0, zeta_ = 0.9, arm_ = 0.5, min_speed_ = 1.0;
+  double r_, J_, t_max_;
+  bool active_ = false;
+  double integral_ = 0.0;
+  double diag_[2] = {0.0, 0.0};
+};
+
+volatile double g_sink;
+
+double ns_per_call(tl::ctrl::WheelController& c, long calls) {
+  c.reset();
+  WheelMeasurement m;
+  m.v = 20.0;
+  m.brake_demand = 2500.0;
+  double acc = 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long i = 0; i < calls; ++i) {
+    m.t = 1e-3 * static_cast<double>(i);
+    m.wheel_speed = m.v * (1.0 - 0.15 - 0.02 * std::sin(1e-3 * static_cast<double>(i % 6283)));
+    acc += c.update(m, 1e-3).brake_torque;
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  g_sink = acc;
+  return std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(calls);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const long calls = argc > 1 ? std::atol(argv[1]) : 20000000L;
+  const auto lib = tl::ctrl::PluginLibrary::open(TL_PI_SLIP_SO);
+  tl::ctrl::PluginSetup s;
+  s.wheel_radius = 0.3;
+  s.wheel_inertia = 1.3;
+  s.max_brake_torque = 5000.0;
+  tl::ctrl::PluginController plugin(lib, s);
+  BuiltinPi builtin(0.3, 1.3, 5000.0);
+  tl::ctrl::BangBangParams bp;
+  bp.max_brake_torque = 5000.0;
+  tl::ctrl::BangBang bang(bp);
+  std::vector<tl::ctrl::WheelController*> cs{&builtin, &plugin, &bang};
+  const char* names[] = {"builtin_pi", "plugin_pi", "bang_bang"};
+  // The same law both ways must give the same torques (else the comparison means nothing).
+  {
+    builtin.reset();
+    plugin.reset();
+    WheelMeasurement m;
+    m.v = 20.0;
+    m.brake_demand = 2500.0;
+    for (int i = 0; i < 100000; ++i) {
+      m.t = 1e-3 * i;
+      m.wheel_speed = m.v * (1.0 - 0.15 - 0.02 * std::sin(1e-3 * (i % 6283)));
+      if (builtin.update(m, 1e-3).brake_torque != plugin.update(m, 1e-3).brake_torque) {
+        std::fprintf(stderr, "builtin_pi and plugin_pi differ at call %d\n", i);
+        return 1;
+      }
+    }
+  }
+  std::vector<std::vector<double>> ns(cs.size());
+  for (int round = 0; round < 7; ++round)
+    for (std::size_t k = 0; k < cs.size(); ++k) ns[k].push_back(ns_per_call(*cs[k], calls));
+  std::printf("%-12s %10s %10s   (ns per call, %ld calls x 7 rounds)\n", "controller", "median", "min", calls);
+  std::vector<double> med(cs.size()), mn(cs.size());
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    std::vector<double> v = ns[k];
+    std::sort(v.begin(), v.end());
+    med[k] = v[v.size() / 2];
+    mn[k] = v.front();
+    std::printf("%-12s %10.2f %10.2f\n", names[k], med[k], mn[k]);
+  }
+  std::printf("plugin_pi - builtin_pi: %+.2f ns (median), %+.2f ns (min)\n", med[1] - med[0], mn[1] - mn[0]);
+  return 0;
+}

@@ -1,0 +1,160 @@
+#include "tractionlab/controllers/plugin.hpp"
+
+#include <dlfcn.h>
+
+#include <cstring>
+#include <filesystem>
+
+namespace tl::ctrl {
+namespace {
+
+bool valid_name(const char* s, std::size_t cap) {
+  const std::size_t n = ::strnlen(s, cap);
+  if (n == 0 || n == cap) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const char c = s[i];
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::shared_ptr<const PluginLibrary> PluginLibrary::open(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw PluginError("the plugin library " + path + " does not exist or is not a file (expected a shared library, .so)");
+  // RTLD_LOCAL: two plugins may use the same symbol names; RTLD_NOW: a missing
+  // symbol of the plugin's own is found here, not in the middle of a run.
+  void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!h) {
+    const char* why = ::dlerror();
+    throw PluginError("cannot load the plugin library " + path + ": " + (why ? why : "unknown error") +
+                      " (expected a shared library built for this machine)");
+  }
+  ::dlerror();
+  auto entry = reinterpret_cast<tl_controller_plugin_fn>(::dlsym(h, TL_PLUGIN_ENTRY_SYMBOL));
+  if (!entry)
+    throw PluginError("the plugin library " + path + " has no function " TL_PLUGIN_ENTRY_SYMBOL
+                      " (expected `TL_PLUGIN_EXPORT const tl_plugin_api* " TL_PLUGIN_ENTRY_SYMBOL
+                      "(uint32_t)`, tractionlab/controller_plugin.h)");
+  const tl_plugin_api* api = entry(TL_PLUGIN_ABI_VERSION);
+  const std::string want = std::to_string(TL_PLUGIN_ABI_VERSION);
+  if (!api)
+    throw PluginError("the plugin library " + path + " does not serve plugin ABI version " + want +
+                      " (its " TL_PLUGIN_ENTRY_SYMBOL "(" + want + ") returned NULL)");
+  if (api->abi_version != TL_PLUGIN_ABI_VERSION)
+    throw PluginError("the plugin library " + path + " was built for plugin ABI version " +
+                      std::to_string(api->abi_version) + " (expected " + want +
+                      ": rebuild it against this tractionlab's controller_plugin.h)");
+  if (api->struct_size < sizeof(tl_plugin_api))
+    throw PluginError("the plugin library " + path + "'s function table is " + std::to_string(api->struct_size) +
+                      " bytes (expected at least " + std::to_string(sizeof(tl_plugin_api)) +
+                      ": rebuild it against this tractionlab's controller_plugin.h)");
+  if (!api->create || !api->reset || !api->step || !api->destroy)
+    throw PluginError("the plugin library " + path + "'s function table lacks " +
+                      (!api->create ? "create" : !api->reset ? "reset" : !api->step ? "step" : "destroy") +
+                      " (expected all of create, reset, step, destroy)");
+  return std::make_shared<const PluginLibrary>(path, api);
+}
+
+std::string PluginLibrary::name() const {
+  if (api_->name && *api_->name) return std::string(api_->name, ::strnlen(api_->name, 64));
+  return std::filesystem::path(path_).filename().string();
+}
+
+PluginController::PluginController(std::shared_ptr<const PluginLibrary> lib, const PluginSetup& s) : lib_(std::move(lib)) {
+  std::vector<tl_plugin_param> params;
+  params.reserve(s.params.size());
+  for (const auto& [k, v] : s.params) params.push_back({k.c_str(), v.c_str()});
+  tl_plugin_config cfg{};
+  cfg.struct_size = sizeof cfg;
+  cfg.abi_version = TL_PLUGIN_ABI_VERSION;
+  cfg.wheel = s.wheel;
+  cfg.wheel_count = s.wheel_count;
+  cfg.control_period = s.control_period;
+  cfg.max_brake_torque = s.max_brake_torque;
+  cfg.wheel_radius = s.wheel_radius;
+  cfg.wheel_inertia = s.wheel_inertia;
+  cfg.params = params.empty() ? nullptr : params.data();
+  cfg.param_count = static_cast<std::uint32_t>(params.size());
+  tl_plugin_info info{};
+  info.struct_size = sizeof info;
+  char error[TL_PLUGIN_ERROR_SIZE] = {};
+  const tl_plugin_api& api = lib_->api();
+  inst_ = api.create(&cfg, &info, error, sizeof error);
+  error[sizeof error - 1] = '\0';
+  if (!inst_)
+    throw PluginError("the plugin " + lib_->name() + " (" + lib_->path() + ") refused its parameters for wheel " +
+                      std::to_string(s.wheel) + ": " + (*error ? error : "(no message)"));
+  std::string bad;
+  if (info.diagnostic_count > TL_PLUGIN_MAX_DIAGNOSTICS) {
+    bad = std::to_string(info.diagnostic_count) + " diagnostics (expected at most " + std::to_string(TL_PLUGIN_MAX_DIAGNOSTICS) + ")";
+  } else {
+    for (std::uint32_t i = 0; i < info.diagnostic_count && bad.empty(); ++i) {
+      const char* n = info.diagnostic_names[i];
+      if (!valid_name(n, TL_PLUGIN_NAME_SIZE)) {
+        bad = "diagnostic " + std::to_string(i) + " has the name '" + std::string(n, ::strnlen(n, TL_PLUGIN_NAME_SIZE)) +
+              "' (expected 1 to 31 characters of a-z, 0-9, _)";
+        break;
+      }
+      for (const auto& o : diag_names_)
+        if (o == n) bad = "diagnostic name '" + o + "' is declared twice (expected unique names)";
+      diag_names_.emplace_back(n);
+    }
+  }
+  if (!bad.empty()) {
+    api.destroy(inst_);
+    inst_ = nullptr;
+    throw PluginError("the plugin " + lib_->name() + " (" + lib_->path() + "): " + bad);
+  }
+  step_ = api.step;
+  meas_.wheel = s.wheel;
+  api.reset(inst_);  // create, then reset: the state every run starts from
+}
+
+PluginController::~PluginController() {
+  if (inst_) lib_->api().destroy(inst_);
+}
+
+void PluginController::reset() {
+  lib_->api().reset(inst_);
+  for (double& d : cmd_.diagnostics) d = 0.0;
+}
+
+WheelCommand PluginController::update(const WheelMeasurement& m, double dt) {
+  meas_.t = m.t;
+  meas_.dt = dt;
+  meas_.v = m.v;
+  meas_.wheel_speed = m.wheel_speed;
+  meas_.brake_demand = m.brake_demand;
+  meas_.drive_demand = m.drive_demand;
+  meas_.ax = m.ax;
+  meas_.ay = m.ay;
+  meas_.yaw_rate = m.yaw_rate;
+  meas_.brake_pressure = m.brake_pressure;
+  meas_.wheel = m.wheel;
+  meas_.v_estimated = m.v_estimated ? 1 : 0;
+  // The defaults: ABS off (the driver's torques), nothing regulated.
+  cmd_.brake_torque = m.brake_demand;
+  cmd_.drive_torque = m.drive_demand;
+  cmd_.phase = TL_PHASE_INACTIVE;
+  cmd_.valve = TL_VALVE_TORQUE;
+  cmd_.slip_ref = 0.0;
+  cmd_.mu_est = 0.0;
+  cmd_.control = 0.0;
+  step_(inst_, &meas_, &cmd_);
+  WheelCommand out;
+  out.brake_torque = cmd_.brake_torque;
+  out.drive_torque = cmd_.drive_torque;
+  // An unknown phase or valve is read as the safe one (inactive, torque request).
+  out.phase = cmd_.phase == TL_PHASE_BRAKING ? Phase::Braking : cmd_.phase == TL_PHASE_TRACTION ? Phase::Traction : Phase::Inactive;
+  out.valve = cmd_.valve == TL_VALVE_BUILD ? Valve::Build : cmd_.valve == TL_VALVE_HOLD ? Valve::Hold
+              : cmd_.valve == TL_VALVE_DUMP ? Valve::Dump : Valve::Torque;
+  out.slip_ref = cmd_.slip_ref;
+  out.mu_est = cmd_.mu_est;
+  out.control = cmd_.control;
+  return out;
+}
+
+}  // namespace tl::ctrl
