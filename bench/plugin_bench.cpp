@@ -1,7 +1,7 @@
 // The cost of one plugin call (docs/plugins.md, issue 13: "one plugin call per wheel
 // per tick costs no more than a built-in controller's call plus a few nanoseconds").
 //
-//   cmake --build build --target tl_plugin_bench && build/bench/tl_plugin_bench [calls]
+//   cmake --build build --target tl_plugin_bench && build/bench/tl_plugin_bench [calls [rounds]]
 //
 // Three controllers, each called through WheelController::update() as the simulation
 // calls it, on the same measurement sequence (a wheel near 15 % slip at 20 m/s, the
@@ -12,11 +12,13 @@
 //                 PluginController: the structs copied across, an indirect call into
 //                 the library;
 //   bang_bang     a built-in of the project (another law), for scale.
-// Each is timed over `calls` calls, 7 rounds alternating the three; the report gives
-// the median and the minimum ns per call, and plugin_pi - builtin_pi (the plugin's
-// price for the same law). The machine is shared: read the minimum.
+// Each is timed over `calls` calls (2e6), `rounds` rounds (31) alternating the three; the report gives
+// the median and the minimum ns per call (the thread's CPU time, so that time
+// descheduled on a loaded machine does not count), and plugin_pi - builtin_pi (the
+// plugin's price for the same law).
+#include <time.h>
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -81,27 +83,47 @@ class BuiltinPi final : public tl::ctrl::WheelController {
 
 volatile double g_sink;
 
+// This thread's CPU time, ns: on a shared, loaded machine the time it was not
+// scheduled does not count (wall time would).
+double cpu_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e9 * static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec);
+}
+
+// The wheel speeds of one period (computed once: the loop times the controller only).
+std::vector<double> wheel_speeds() {
+  std::vector<double> w(6283);
+  for (std::size_t i = 0; i < w.size(); ++i) w[i] = 20.0 * (1.0 - 0.15 - 0.02 * std::sin(1e-3 * static_cast<double>(i)));
+  return w;
+}
+const std::vector<double> kWheelSpeeds = wheel_speeds();
+
 double ns_per_call(tl::ctrl::WheelController& c, long calls) {
   c.reset();
   WheelMeasurement m;
   m.v = 20.0;
   m.brake_demand = 2500.0;
   double acc = 0.0;
-  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t n = kWheelSpeeds.size();
+  std::size_t j = 0;
+  const double t0 = cpu_ns();
   for (long i = 0; i < calls; ++i) {
     m.t = 1e-3 * static_cast<double>(i);
-    m.wheel_speed = m.v * (1.0 - 0.15 - 0.02 * std::sin(1e-3 * static_cast<double>(i % 6283)));
+    m.wheel_speed = kWheelSpeeds[j];
+    j = j + 1 == n ? 0 : j + 1;
     acc += c.update(m, 1e-3).brake_torque;
   }
-  const auto t1 = std::chrono::steady_clock::now();
+  const double t1 = cpu_ns();
   g_sink = acc;
-  return std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(calls);
+  return (t1 - t0) / static_cast<double>(calls);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const long calls = argc > 1 ? std::atol(argv[1]) : 20000000L;
+  const long calls = argc > 1 ? std::atol(argv[1]) : 2000000L;
+  const int rounds = argc > 2 ? std::atoi(argv[2]) : 31;
   const auto lib = tl::ctrl::PluginLibrary::open(TL_PI_SLIP_SO);
   tl::ctrl::PluginSetup s;
   s.wheel_radius = 0.3;
@@ -123,7 +145,7 @@ int main(int argc, char** argv) {
     m.brake_demand = 2500.0;
     for (int i = 0; i < 100000; ++i) {
       m.t = 1e-3 * i;
-      m.wheel_speed = m.v * (1.0 - 0.15 - 0.02 * std::sin(1e-3 * (i % 6283)));
+      m.wheel_speed = kWheelSpeeds[static_cast<std::size_t>(i) % kWheelSpeeds.size()];
       if (builtin.update(m, 1e-3).brake_torque != plugin.update(m, 1e-3).brake_torque) {
         std::fprintf(stderr, "builtin_pi and plugin_pi differ at call %d\n", i);
         return 1;
@@ -131,9 +153,9 @@ int main(int argc, char** argv) {
     }
   }
   std::vector<std::vector<double>> ns(cs.size());
-  for (int round = 0; round < 7; ++round)
+  for (int round = 0; round < rounds; ++round)
     for (std::size_t k = 0; k < cs.size(); ++k) ns[k].push_back(ns_per_call(*cs[k], calls));
-  std::printf("%-12s %10s %10s   (ns per call, %ld calls x 7 rounds)\n", "controller", "median", "min", calls);
+  std::printf("%-12s %10s %10s   (ns per call, %ld calls x %d rounds)\n", "controller", "median", "min", calls, rounds);
   std::vector<double> med(cs.size()), mn(cs.size());
   for (std::size_t k = 0; k < cs.size(); ++k) {
     std::vector<double> v = ns[k];

@@ -274,6 +274,9 @@ std::string schema_json() {
         parts.push_back(e + "]");
       } else if (r->kind == "schedule") {
         parts.push_back("\"anyOf\": [{\"type\": \"number\"}, {\"type\": \"array\", \"items\": {\"type\": \"array\", \"minItems\": 2, \"maxItems\": 2}}]");
+      } else if (r->kind == "mapping of NAME: number or text") {
+        parts.push_back("\"type\": \"object\", \"maxProperties\": 64, \"propertyNames\": {\"pattern\": \"^[A-Za-z_][A-Za-z0-9_]{0,62}$\"}, "
+                        "\"additionalProperties\": {\"type\": [\"number\", \"string\"]}");
       }
     }
     if (!ob.order.empty()) {

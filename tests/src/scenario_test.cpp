@@ -251,6 +251,25 @@ TEST(Schema, ValidateChecksAScenarioBuiltInCode) {
   EXPECT_THROW(validate(sc), ScenarioError);
 }
 
+// A plugin built in code: validate() refuses type plugin without a loaded library
+// and a bad parameter name, as the loader would.
+TEST(Schema, ValidateChecksAPluginBuiltInCode) {
+  Scenario sc = load_scenario(std::string(TL_SOURCE_DIR) + "/scenarios/paper/elhadri-braking.yaml");
+  sc.controller.type = sc.controller_rear.type = ControllerType::Plugin;
+  sc.controller.library = sc.controller_rear.library = "pi_slip";
+  try {
+    validate(sc);
+    ADD_FAILURE() << "type plugin without a loaded library was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("'controller.library': type plugin without a loaded library"), std::string::npos) << e.what();
+  }
+  sc.controller.type = sc.controller_rear.type = ControllerType::None;
+  sc.controller.params["ok_name"] = "1";
+  EXPECT_NO_THROW(validate(sc));
+  sc.controller.params["9bad"] = "1";
+  EXPECT_THROW(validate(sc), ScenarioError);
+}
+
 }  // namespace
 }  // namespace tl
 
