@@ -23,7 +23,7 @@ add_executable(tl_raycast_vehicle raycast_vehicle.cpp)
 target_link_libraries(tl_raycast_vehicle PRIVATE PkgConfig::BULLET)
 add_dependencies(benchmarks tl_raycast_vehicle)
 # Issue 13: one plugin call against a built-in controller's call (docs/plugins.md).
-add_executable(tl_plugin_bench plugin_bench.cpp)
+add_executable(tl_plugin_bench plugin_bench.cpp ${PROJECT_SOURCE_DIR}/controllers/examples/pi_slip/pi_slip.c)
 target_link_libraries(tl_plugin_bench PRIVATE tl_controllers tl_warnings)
 target_compile_definitions(tl_plugin_bench PRIVATE TL_PI_SLIP_SO="$<TARGET_FILE:pi_slip>")
 add_dependencies(tl_plugin_bench pi_slip)

@@ -11,6 +11,8 @@
 //   plugin_pi     the pi_slip plugin (BUILD/src/plugins/libpi_slip.so) through
 //                 PluginController: the structs copied across, an indirect call into
 //                 the library;
+//   linked_pi     pi_slip.c compiled into this executable, through PluginController:
+//                 the marshalling without the library boundary;
 //   bang_bang     a built-in of the project (another law), for scale.
 // Each is timed over `calls` calls (2e6), `rounds` rounds (31) alternating the three; the report gives
 // the median and the minimum ns per call (the thread's CPU time, so that time
@@ -29,7 +31,14 @@
 #include "tractionlab/controllers/bang_bang.hpp"
 #include "tractionlab/controllers/plugin.hpp"
 
+// pi_slip.c is also compiled into this executable (bench/CMakeLists.txt): its table,
+// called through the same PluginController, isolates the price of the library boundary.
+extern "C" const tl_plugin_api* tl_controller_plugin(uint32_t host_abi_version);
+
 namespace {
+
+double lo(double a, double b) { return a < b ? a : b; }
+double hi(double a, double b) { return a > b ? a : b; }
 
 using tl::ctrl::WheelCommand;
 using tl::ctrl::WheelMeasurement;
@@ -46,9 +55,9 @@ class BuiltinPi final : public tl::ctrl::WheelController {
     WheelCommand c;
     c.brake_torque = m.brake_demand;
     c.drive_torque = m.drive_demand;
-    const double vstar = std::fmax(m.v, m.wheel_speed);
+    const double vstar = hi(m.v, m.wheel_speed);
     const double slip = vstar > 0.0 ? (m.v - m.wheel_speed) / vstar : 0.0;
-    const double cap = std::fmin(std::fmax(m.brake_demand, 0.0), t_max_);
+    const double cap = lo(hi(m.brake_demand, 0.0), t_max_);
     diag_[0] = slip;
     if (m.brake_demand <= 0.0 || vstar < min_speed_) {
       active_ = false;
@@ -63,9 +72,9 @@ class BuiltinPi final : public tl::ctrl::WheelController {
     const double e = slip_ref_ - slip;
     const double g = J_ * vstar / r_;
     const double kp = 2.0 * zeta_ * omega_ * g, ki = omega_ * omega_ * g;
-    integral_ = std::fmin(std::fmax(integral_ + ki * e * dt, 0.0), cap);
+    integral_ = lo(hi(integral_ + ki * e * dt, 0.0), cap);
     const double u = integral_ + kp * e;
-    c.brake_torque = std::fmin(std::fmax(u, 0.0), cap);
+    c.brake_torque = lo(hi(u, 0.0), cap);
     c.phase = tl::ctrl::Phase::Braking;
     c.slip_ref = slip_ref_;
     c.control = u;
@@ -99,7 +108,13 @@ std::vector<double> wheel_speeds() {
 }
 const std::vector<double> kWheelSpeeds = wheel_speeds();
 
-double ns_per_call(tl::ctrl::WheelController& c, long calls) {
+double ns_per_call(tl::ctrl::WheelController& controller, long calls) {
+  // A virtual call as the simulation makes it (ctrl_[i]->update): the pointer is
+  // hidden from the optimiser, which would otherwise devirtualise and inline the
+  // built-in (LTO sees its type here, never in Simulation).
+  tl::ctrl::WheelController* cp = &controller;
+  asm volatile("" : "+r"(cp));
+  tl::ctrl::WheelController& c = *cp;
   c.reset();
   WheelMeasurement m;
   m.v = 20.0;
@@ -130,12 +145,13 @@ int main(int argc, char** argv) {
   s.wheel_inertia = 1.3;
   s.max_brake_torque = 5000.0;
   tl::ctrl::PluginController plugin(lib, s);
+  tl::ctrl::PluginController linked(std::make_shared<const tl::ctrl::PluginLibrary>("(linked)", tl_controller_plugin(TL_PLUGIN_ABI_VERSION)), s);
   BuiltinPi builtin(0.3, 1.3, 5000.0);
   tl::ctrl::BangBangParams bp;
   bp.max_brake_torque = 5000.0;
   tl::ctrl::BangBang bang(bp);
-  std::vector<tl::ctrl::WheelController*> cs{&builtin, &plugin, &bang};
-  const char* names[] = {"builtin_pi", "plugin_pi", "bang_bang"};
+  std::vector<tl::ctrl::WheelController*> cs{&builtin, &plugin, &linked, &bang};
+  const char* names[] = {"builtin_pi", "plugin_pi", "linked_pi", "bang_bang"};
   // The same law both ways must give the same torques (else the comparison means nothing).
   {
     builtin.reset();

@@ -2,11 +2,18 @@
 
 #include <dlfcn.h>
 
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 
 namespace tl::ctrl {
 namespace {
+
+// The C codes are the C++ enumerators' values (update() converts by value).
+static_assert(static_cast<int>(Phase::Inactive) == TL_PHASE_INACTIVE && static_cast<int>(Phase::Braking) == TL_PHASE_BRAKING &&
+              static_cast<int>(Phase::Traction) == TL_PHASE_TRACTION);
+static_assert(static_cast<int>(Valve::Torque) == TL_VALVE_TORQUE && static_cast<int>(Valve::Build) == TL_VALVE_BUILD &&
+              static_cast<int>(Valve::Hold) == TL_VALVE_HOLD && static_cast<int>(Valve::Dump) == TL_VALVE_DUMP);
 
 bool valid_name(const char* s, std::size_t cap) {
   const std::size_t n = ::strnlen(s, cap);
@@ -133,7 +140,6 @@ WheelCommand PluginController::update(const WheelMeasurement& m, double dt) {
   meas_.ay = m.ay;
   meas_.yaw_rate = m.yaw_rate;
   meas_.brake_pressure = m.brake_pressure;
-  meas_.wheel = m.wheel;
   meas_.v_estimated = m.v_estimated ? 1 : 0;
   // The defaults: ABS off (the driver's torques), nothing regulated.
   cmd_.brake_torque = m.brake_demand;
@@ -144,16 +150,21 @@ WheelCommand PluginController::update(const WheelMeasurement& m, double dt) {
   cmd_.mu_est = 0.0;
   cmd_.control = 0.0;
   step_(inst_, &meas_, &cmd_);
+  // Read back field by field (volatile: no two fields in one wide load). The plugin
+  // stored some fields and the defaults above the others; a 16-byte load that spans
+  // two stores cannot be forwarded from the store buffer and stalls the core
+  // (measured: 25 ns a call, bench/plugin_bench.cpp).
+  const volatile tl_plugin_command& c = cmd_;
   WheelCommand out;
-  out.brake_torque = cmd_.brake_torque;
-  out.drive_torque = cmd_.drive_torque;
+  out.brake_torque = c.brake_torque;
+  out.drive_torque = c.drive_torque;
   // An unknown phase or valve is read as the safe one (inactive, torque request).
-  out.phase = cmd_.phase == TL_PHASE_BRAKING ? Phase::Braking : cmd_.phase == TL_PHASE_TRACTION ? Phase::Traction : Phase::Inactive;
-  out.valve = cmd_.valve == TL_VALVE_BUILD ? Valve::Build : cmd_.valve == TL_VALVE_HOLD ? Valve::Hold
-              : cmd_.valve == TL_VALVE_DUMP ? Valve::Dump : Valve::Torque;
-  out.slip_ref = cmd_.slip_ref;
-  out.mu_est = cmd_.mu_est;
-  out.control = cmd_.control;
+  const std::int32_t phase = c.phase, valve = c.valve;
+  out.phase = static_cast<std::uint32_t>(phase) <= TL_PHASE_TRACTION ? static_cast<Phase>(phase) : Phase::Inactive;
+  out.valve = static_cast<std::uint32_t>(valve) <= TL_VALVE_DUMP ? static_cast<Valve>(valve) : Valve::Torque;
+  out.slip_ref = c.slip_ref;
+  out.mu_est = c.mu_est;
+  out.control = c.control;
   return out;
 }
 

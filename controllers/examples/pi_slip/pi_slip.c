@@ -27,6 +27,10 @@
 
 #include "tractionlab/controller_plugin.h"
 
+/* min and max without libm's NaN rules (inlined: no call per use). */
+static double lo(double a, double b) { return a < b ? a : b; }
+static double hi(double a, double b) { return a > b ? a : b; }
+
 typedef struct pi_slip {
   double slip_ref, omega, zeta, arm, min_speed; /* parameters */
   double r, J, t_max;                           /* the wheel */
@@ -105,9 +109,9 @@ static void reset(void* instance) {
 
 static void step(void* instance, const tl_plugin_measurement* m, tl_plugin_command* c) {
   pi_slip* p = (pi_slip*)instance;
-  const double vstar = fmax(m->v, m->wheel_speed);
+  const double vstar = hi(m->v, m->wheel_speed);
   const double slip = vstar > 0.0 ? (m->v - m->wheel_speed) / vstar : 0.0;
-  const double cap = fmin(fmax(m->brake_demand, 0.0), p->t_max); /* min(T_driver, T_max) */
+  const double cap = lo(hi(m->brake_demand, 0.0), p->t_max); /* min(T_driver, T_max) */
   c->diagnostics[0] = slip;
   if (m->brake_demand <= 0.0 || vstar < p->min_speed) {
     p->active = 0;
@@ -122,9 +126,9 @@ static void step(void* instance, const tl_plugin_measurement* m, tl_plugin_comma
   const double e = p->slip_ref - slip;
   const double g = p->J * vstar / p->r; /* N m s per unit slip: the speed schedule */
   const double kp = 2.0 * p->zeta * p->omega * g, ki = p->omega * p->omega * g;
-  p->integral = fmin(fmax(p->integral + ki * e * m->dt, 0.0), cap);
+  p->integral = lo(hi(p->integral + ki * e * m->dt, 0.0), cap);
   const double u = p->integral + kp * e;
-  c->brake_torque = fmin(fmax(u, 0.0), cap);
+  c->brake_torque = lo(hi(u, 0.0), cap);
   c->phase = TL_PHASE_BRAKING;
   c->slip_ref = p->slip_ref;
   c->control = u;
