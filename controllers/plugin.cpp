@@ -130,30 +130,34 @@ void PluginController::reset() {
 }
 
 WheelCommand PluginController::update(const WheelMeasurement& m, double dt) {
-  meas_.t = m.t;
-  meas_.dt = dt;
-  meas_.v = m.v;
-  meas_.wheel_speed = m.wheel_speed;
-  meas_.brake_demand = m.brake_demand;
-  meas_.drive_demand = m.drive_demand;
-  meas_.ax = m.ax;
-  meas_.ay = m.ay;
-  meas_.yaw_rate = m.yaw_rate;
-  meas_.brake_pressure = m.brake_pressure;
-  meas_.v_estimated = m.v_estimated ? 1 : 0;
+  // Field by field (volatile: no two fields in one wide store), so that each of the
+  // plugin's 8-byte loads is forwarded from one store of the same size.
+  volatile tl_plugin_measurement& mm = meas_;
+  mm.t = m.t;
+  mm.dt = dt;
+  mm.v = m.v;
+  mm.wheel_speed = m.wheel_speed;
+  mm.brake_demand = m.brake_demand;
+  mm.drive_demand = m.drive_demand;
+  mm.ax = m.ax;
+  mm.ay = m.ay;
+  mm.yaw_rate = m.yaw_rate;
+  mm.brake_pressure = m.brake_pressure;
+  mm.v_estimated = m.v_estimated ? 1 : 0;
   // The defaults: ABS off (the driver's torques), nothing regulated.
-  cmd_.brake_torque = m.brake_demand;
-  cmd_.drive_torque = m.drive_demand;
-  cmd_.phase = TL_PHASE_INACTIVE;
-  cmd_.valve = TL_VALVE_TORQUE;
-  cmd_.slip_ref = 0.0;
-  cmd_.mu_est = 0.0;
-  cmd_.control = 0.0;
+  volatile tl_plugin_command& cc = cmd_;
+  cc.brake_torque = m.brake_demand;
+  cc.drive_torque = m.drive_demand;
+  cc.phase = TL_PHASE_INACTIVE;
+  cc.valve = TL_VALVE_TORQUE;
+  cc.slip_ref = 0.0;
+  cc.mu_est = 0.0;
+  cc.control = 0.0;
   step_(inst_, &meas_, &cmd_);
   // Read back field by field (volatile: no two fields in one wide load). The plugin
   // stored some fields and the defaults above the others; a 16-byte load that spans
   // two stores cannot be forwarded from the store buffer and stalls the core
-  // (measured: 25 ns a call, bench/plugin_bench.cpp).
+  // (with the volatile stores above: 35 to 17 ns a call at best, docs/benchmarks.md).
   const volatile tl_plugin_command& c = cmd_;
   WheelCommand out;
   out.brake_torque = c.brake_torque;
