@@ -116,6 +116,7 @@ class Lister {
     add(k, "whole number", u, m, num(x), "[" + num(lo) + ", " + num(hi) + "]", lo, hi);
   }
   void custom(const char* k, const char* kind, const char* u, const char* d, const char* m) { add(k, kind, u, m, d); }
+  void params(const char* k, std::map<std::string, std::string>&, const char* m) { add(k, "mapping of NAME: number or text", "", m, "{}"); }
 
  private:
   static std::string sched(const Schedule& s) { return s.points.size() == 1 ? num(s.points[0].second) : ""; }
@@ -274,6 +275,9 @@ std::string schema_json() {
         parts.push_back(e + "]");
       } else if (r->kind == "schedule") {
         parts.push_back("\"anyOf\": [{\"type\": \"number\"}, {\"type\": \"array\", \"items\": {\"type\": \"array\", \"minItems\": 2, \"maxItems\": 2}}]");
+      } else if (r->kind == "mapping of NAME: number or text") {
+        parts.push_back("\"type\": \"object\", \"maxProperties\": 64, \"propertyNames\": {\"pattern\": \"^[A-Za-z_][A-Za-z0-9_]{0,62}$\"}, "
+                        "\"additionalProperties\": {\"type\": [\"number\", \"string\"]}");
       }
     }
     if (!ob.order.empty()) {

@@ -19,6 +19,10 @@
 #include "tractionlab/scenario/scenario.hpp"
 #include "tractionlab/sim/brake_actuator.hpp"
 
+namespace tl::ctrl {
+class PluginController;
+}
+
 namespace tl {
 
 struct ExpectationResult {
@@ -78,6 +82,7 @@ class Simulation {
   std::unique_ptr<Plant> plant_;
   Driver driver_;
   std::vector<std::unique_ptr<ctrl::WheelController>> ctrl_;
+  std::vector<const ctrl::PluginController*> diag_;  // per wheel: a plugin with diagnostics (CSV columns), else null
   std::ostream* csv_;
   MetricAccumulator metrics_;
   std::vector<ctrl::WheelCommand> cmd_;
