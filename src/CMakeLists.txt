@@ -62,7 +62,7 @@ target_include_directories(tl_core SYSTEM PRIVATE ${_bullet_inc})
 add_library(tractionlab::core ALIAS tl_core)
 
 add_executable(tractionlab cli/main.cpp cli/exit_codes.cpp cli/options.cpp cli/run_commands.cpp cli/sweep_command.cpp
-               cli/merge_command.cpp cli/schema_cmd.cpp)
+               cli/merge_command.cpp cli/schema_cmd.cpp cli/tire_cmd.cpp)
 target_link_libraries(tractionlab PRIVATE tl_core tl_warnings)
 if(TL_ENABLE_RENDER)
   # The frames recorder and the renderer are a module loaded only when frames are

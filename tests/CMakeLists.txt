@@ -59,6 +59,10 @@ set_tests_properties(cli/io_errors PROPERTIES TIMEOUT 120)
 add_test(NAME cli/output_folders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_folders.sh
          $<TARGET_FILE:tractionlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-output-folders)
 set_tests_properties(cli/output_folders PROPERTIES TIMEOUT 120)
+# tractionlab tire: values against the Python MF 6.1 and eq. (9), --plot, bad rows.
+add_test(NAME cli/tire_cmd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/tire_cmd.sh
+         $<TARGET_FILE:tractionlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-tire-cmd)
+set_tests_properties(cli/tire_cmd PROPERTIES TIMEOUT 120)
 if(TL_ENABLE_RENDER AND TARGET tractionlab_frames)
   add_test(NAME cli/frames_module COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/frames_module.sh $<TARGET_FILE:tractionlab>
            $<TARGET_FILE:tractionlab_frames> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-frames-module)

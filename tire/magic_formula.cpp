@@ -33,11 +33,16 @@ double mf_direct(const MagicFormulaCoeffs& c, double s) {
 }
 
 double pacejka89(const Pacejka89Coeffs& b, double fz_n, double s) {
+  // A published '89 set is fitted in its own convention: longitudinal slip kappa in
+  // percent, positive in traction, and F_x forward positive. The seam to the paper's
+  // sign (s positive braking, the curve with the sign of s, fx = -curve): kappa = -100 s
+  // and curve = -F_x. The shifts S_h, S_v and the asymmetry b13 act in the published
+  // sign: a free-rolling wheel (s = 0) with S_h = 0 feels F_x = +S_v (forward).
   const double Sh = b[9] * (fz_n * 1e-3) + b[10];  // percent
-  const double x = 100.0 * s + Sh;                 // percent
+  const double x = -100.0 * s + Sh;                // kappa + S_h, percent
   const double sgn = (x > 0.0) - (x < 0.0);
   const P89Factors f = p89_factors(b, fz_n, sgn);
-  return mf_core(f.B, f.C, f.D, f.E, x) + f.Sv;
+  return -(mf_core(f.B, f.C, f.D, f.E, x) + f.Sv);
 }
 
 double nominal_force(const LongitudinalParams& p, double s, double fz_n) {
@@ -77,7 +82,8 @@ double peak_slip(const LongitudinalParams& p, double fz_n, double mu, double dir
   const double sgn = (direction > 0.0) - (direction < 0.0);
   double s0 = 0.0;
   if (p.model == Model::Pacejka89) {
-    const P89Factors f = p89_factors(p.b89, fz_n, sgn);
+    // Braking slip (s > 0) is negative kappa in the set's own convention: E for -sgn.
+    const P89Factors f = p89_factors(p.b89, fz_n, -sgn);
     s0 = detail::mf_peak_x(f.B, f.C, f.E) * 1e-2;  // percent -> ratio
   } else {
     const auto& c = p.direct;

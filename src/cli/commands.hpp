@@ -24,6 +24,7 @@ int sweep_main(int argc, char** argv);
 /// merge (merge_command.cpp).
 int merge_main(int argc, char** argv);
 int schema_main(int argc, char** argv);  // schema_cmd.cpp
+int tire_main(int argc, char** argv);    // tire_cmd.cpp
 
 /// OUT/sweep.csv and, with plots, OUT/plots/ for the --metric names; used by
 /// sweep once all runs are in, and by merge (merge_command.cpp).

@@ -27,6 +27,7 @@ const char* const kUsageText =
     "                    [-j N] [--shard I/N] [--csv] [--metric NAME]... [--no-plots] [--quiet] [--dry-run]\n"
     "  tractionlab merge DIR... [--out DIR] [--metric NAME]... [--no-plots]\n"
     "  tractionlab schema [--markdown | --json | --metrics]\n"
+    "  tractionlab tire FILE.tir|FILE.yaml [--set ...] [--points IN.csv --out OUT.csv] [--plot DIR]\n"
     "run:     DIR/timeseries.csv, DIR/summary.json (default DIR: results/<scenario name>)\n"
     "compare: DIR/on/, DIR/off/ (controller.type: none), DIR/comparison.json, DIR/comparison.md, DIR/plots/*.png;\n"
     "         with --controllers ({controllers}): DIR/<controller>/ each\n"
@@ -35,6 +36,9 @@ const char* const kUsageText =
     "check:   validate the scenario only\n"
     "sweep:   DIR/manifest.json, DIR/runs/<id>/, DIR/sweep.csv, DIR/plots/ (README, Sweeps)\n"
     "merge:   shards' DIR... into one sweep.csv and plots\n"
+    "tire:    a tire alone (a .tir, or a scenario's tire: section): --points evaluates CSV rows (fz, kappa, alpha,\n"
+    "         gamma, vx, pressure, mu; ISO-W) into Fx, Fy, Mz, Mx, My, mux, muy, Kxk, Kya, Rl; --plot writes DIR/*.csv,\n"
+    "         DIR/*.png (gnuplot) and DIR/tire.md (docs/tire-mf61.md)\n"
     "schema:  every scenario key (unit, default, range, meaning) as Markdown tables or a JSON Schema; the metrics\n"
     "exit status: 0 all expectations hold, 1 an expectation fails, 2 bad input, 3 non-finite state,\n"
     "             4 I/O failure (an output cannot be written: --out, disk full, stdout, gnuplot), 5 internal error\n"
@@ -59,6 +63,7 @@ int dispatch(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "sweep") == 0) return sweep_main(argc, argv);
   if (argc >= 2 && std::strcmp(argv[1], "merge") == 0) return merge_main(argc, argv);
   if (argc >= 2 && std::strcmp(argv[1], "schema") == 0) return schema_main(argc, argv);
+  if (argc >= 2 && std::strcmp(argv[1], "tire") == 0) return tire_main(argc, argv);
   return run_main(argc, argv);
 }
 

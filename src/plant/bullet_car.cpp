@@ -128,7 +128,7 @@ void BulletCar::apply_forces(std::span<const WheelActuation> act, double steer, 
     if (fz > 0.0 && tp_.tir) {
       tire::MfInput in;
       in.fz = fz;
-      in.kappa = tire::kappa_from_slip(ts.slip);
+      in.kappa = tire::kappa_from_slip(ts.force_slip);
       in.alpha = -alpha;  // MF 6.1's ISO slip angle is the opposite sign of lateral.hpp's
       in.vx = std::abs(v_x);
       in.pressure = tp_.tir_pressure;
@@ -138,7 +138,7 @@ void BulletCar::apply_forces(std::span<const WheelActuation> act, double steer, 
       pf.fx = out.fx;
       pf.fy = out.fy;
     } else if (fz > 0.0) {
-      pf = tire::combined_forces(tp_.tire, lat_, comb_, peaks_, ts.slip, alpha, fz, mu);
+      pf = tire::combined_forces(tp_.tire, lat_, comb_, peaks_, ts.force_slip, alpha, fz, mu);
     }
     double fx = pf.fx, fy = pf.fy;
     // Low-speed damping, implicit (tire/transient.hpp), capped by friction.
@@ -159,12 +159,14 @@ void BulletCar::apply_forces(std::span<const WheelActuation> act, double steer, 
     // Brake on the spin relative to the chassis (the knuckle), friction torque.
     const double omega_rel = (omega_w - omega_c).dot(a_axle);
     const double drive = act[i].drive_torque;
-    const double torque_other = drive - tp_.viscous * omega_rel - r * f_rr - r_loaded * fx;
+    // The rolling resistance acts at the patch as F_x does: its moment about the axle
+    // has the loaded radius (the quarter car's patch is at r, and so is its moment).
+    const double torque_other = drive - tp_.viscous * omega_rel - r_loaded * f_rr - r_loaded * fx;
     const double cap_brake = brake_actuator(w, act[i].brake_torque, dt);
     const double brake = brake_friction_torque(omega_rel, torque_other, tp_.inertia, cap_brake, dt);
     const double hold = -tp_.inertia * (omega_rel + dt * torque_other / tp_.inertia) / dt;
     w.contact.wheel_held = cap_brake > 0.0 && std::abs(hold) <= cap_brake;
-    const double axle_torque = drive - tp_.viscous * omega_rel - r * f_rr + brake;
+    const double axle_torque = drive - tp_.viscous * omega_rel - r_loaded * f_rr + brake;
     w.body->applyTorque(a_axle * axle_torque);
     chassis_->applyTorque(-a_axle * (drive - tp_.viscous * omega_rel + brake));
 

@@ -324,5 +324,28 @@ TEST(Car, TravelLimitsHoldTheWheelInBothJoints) {
   }
 }
 
+// A coasting car (no pedal, no drag): each free-rolling wheel turns at the rolling
+// radius r while the patch forces act at the loaded radius r_l (the hub height over
+// the road), and so does the rolling resistance. The wheel's moment balance
+// I a / r = -r_l (F_x + F_rr) gives F_x = -F_rr - I a / (r r_l): the tire carries the
+// rolling resistance itself, not r / r_l of it (4-6 % more: the defect before).
+TEST(Car, RollingResistanceMomentHasTheLoadedRadius) {
+  const Scenario sc = load(car_yaml("road: {mu: 1.0}\ninitial: {speed: 20}\ndriver: {brake_pedal: 0}\nsim: {duration: 2}\n"),
+                           {"vehicle.air_drag=0"});
+  Simulation sim(sc, nullptr);
+  sim.run();
+  const PlantState& s = sim.state();
+  const double I = sc.vehicle.wheel_inertia, r = sc.vehicle.wheel_radius;
+  ASSERT_LT(s.a, 0.0);
+  for (int i = 0; i < 4; ++i) {
+    const WheelState& w = s.wheels[static_cast<std::size_t>(i)];
+    const double r_l = w.position[2];  // hub height over the flat road z = 0
+    ASSERT_LT(r_l, r) << i;            // the tire is compressed
+    ASSERT_GT(w.rolling_resistance, 0.0) << i;
+    const double expected = -w.rolling_resistance - I * (s.a / r) / r_l;
+    EXPECT_NEAR(w.fx, expected, 0.01 * w.rolling_resistance) << "wheel " << i << " r/r_l " << r / r_l;
+  }
+}
+
 }  // namespace
 }  // namespace tl

@@ -3,7 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
 
 namespace tl::tire {
 namespace {
@@ -111,13 +118,80 @@ TEST(Pacejka89, LoadDependentCoefficients) {
     EXPECT_DOUBLE_EQ(pacejka89(b, fz, -0.1), -pacejka89(b, fz, 0.1));
     (void)at;
   }
-  // Shifts: S_h = b9 Fz + b10 (percent), S_v = b11 Fz + b12 (N).
+  // Shifts: S_h = b9 Fz + b10 (percent), S_v = b11 Fz + b12 (N), in the published
+  // convention (kappa positive in traction, F_x forward): F_x(kappa = -S_h) = S_v.
+  // kappa = -1 % is the paper's braking slip s = +0.01; the curve is -F_x.
   b[10] = 1.0;
   b[12] = 50.0;
-  EXPECT_NEAR(pacejka89(b, 4000.0, -0.01), 50.0, 1e-9);
+  EXPECT_NEAR(pacejka89(b, 4000.0, 0.01), -50.0, 1e-9);
+  EXPECT_NEAR(fx(LongitudinalParams{Model::Pacejka89, {}, b, 1.0, Similarity::Linear}, 0.01, 4000.0, 1.0), 50.0, 1e-9);
+  // A free-rolling wheel with S_v alone is pushed forward by S_v (not braked by it).
+  Pacejka89Coeffs bv = {1.65, 0.0, 1200.0, 0.0, 250.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 50.0, 0.0};
+  EXPECT_DOUBLE_EQ(pacejka89(bv, 4000.0, 0.0), -50.0);
+  // S_h > 0 gives a driving force at zero slip: F_x(0) = D sin(C atan(B phi(S_h))) > 0.
+  Pacejka89Coeffs bh = {1.65, 0.0, 1200.0, 0.0, 250.0, 0.0, 0.0, 0.0, 0.5, 0.0, 1.0, 0.0, 0.0, 0.0};
+  EXPECT_LT(pacejka89(bh, 4000.0, 0.0), 0.0);
   // b13 makes E depend on the sign of the slip: the curve is no longer odd.
   Pacejka89Coeffs b2 = {1.65, 0.0, 1200.0, 0.0, 250.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.4};
   EXPECT_NE(pacejka89(b2, 4000.0, 0.5), -pacejka89(b2, 4000.0, -0.5));
+}
+
+
+// Against an independent evaluation in the '89 set's own convention (kappa positive in
+// traction, F_x forward; tests/tire/p89_reference.py), with shifts, load-dependent E
+// and the asymmetry b13 all non-zero, so a mirrored shift or E would show.
+TEST(Pacejka89, AgreesWithThePythonReferenceInThePublishedConvention) {
+  FILE* probe = popen("python3 --version 2>&1", "r");
+  if (!probe) GTEST_SKIP() << "python3 not found";
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, probe)) {
+  }
+  if (pclose(probe) != 0) GTEST_SKIP() << "python3 not found: the reference check is skipped";
+  const std::vector<Pacejka89Coeffs> sets = {
+      // The set of tests/tire/combined_test.cpp: S_h = 0.01 Fz + 0.05 %, b13 = 0.15.
+      {1.65, 0.0, 1688.0, 0.0, 229.0, 0.0, 0.02, -0.3, 0.4, 0.01, 0.05, 0.0, 0.0, 0.15},
+      // S_h < 0, S_v = 12 Fz + 40 N, b13 < 0, a load-dependent D and BCD.
+      {1.5, -20.0, 1300.0, 15.0, 280.0, 0.05, 0.0, 0.05, -0.8, -0.05, -0.3, 12.0, 40.0, -0.2}};
+  const std::string csv = testing::TempDir() + "tl_p89_" + std::to_string(getpid()) + ".csv";
+  int rows = 0;
+  {
+    std::ofstream out(csv);
+    out << "kind";
+    for (int i = 0; i < 14; ++i) out << ",b" << i;
+    out << ",fz,s,value\n";
+    const auto row = [&](const char* kind, const Pacejka89Coeffs& b, double fz, double s, double value) {
+      out << kind;
+      for (double c : b) {
+        std::snprintf(buf, sizeof buf, ",%.17g", c);
+        out << buf;
+      }
+      std::snprintf(buf, sizeof buf, ",%.17g,%.17g,%.17g\n", fz, s, value);
+      out << buf;
+      ++rows;
+    };
+    for (const auto& b : sets) {
+      LongitudinalParams p;
+      p.model = Model::Pacejka89;
+      p.b89 = b;
+      for (double fz : {1500.0, 3000.0, 4000.0, 6000.0, 8000.0}) {
+        for (int i = -100; i <= 100; ++i) {
+          const double s = 0.01 * i;
+          row("fx", b, fz, s, fx(p, s, fz, p.mu0));
+        }
+        for (double s : {-3e-3, -5e-4, -1e-5, 1e-5, 5e-4, 3e-3}) row("fx", b, fz, s, fx(p, s, fz, p.mu0));
+        for (double dir : {1.0, -1.0}) row("peak", b, fz, dir, peak_slip(p, fz, p.mu0, dir));
+      }
+    }
+  }
+  const std::string cmd = "python3 '" + std::string(TL_SOURCE_DIR) + "/tests/tire/p89_reference.py' '" + csv + "' 2>&1";
+  FILE* pr = popen(cmd.c_str(), "r");
+  ASSERT_NE(pr, nullptr);
+  std::string all;
+  while (std::fgets(buf, sizeof buf, pr)) all += buf;
+  const int st = pclose(pr);
+  std::remove(csv.c_str());
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << all;
+  EXPECT_NE(all.find("rows=" + std::to_string(rows)), std::string::npos) << all;
 }
 
 }  // namespace

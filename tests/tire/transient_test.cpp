@@ -62,6 +62,39 @@ TEST(TransientSlip, AdhesionLimitBindsOnlyAtLowSpeed) {
   EXPECT_NEAR(fast.slip, 1.0, 1e-15);
 }
 
+// Below v_low a locked wheel still slides: the bound holds the deflection, but the
+// force is the sliding friction F(1) = 0.9145 mu F_z of the curve, not the force at
+// the bound, which for this tire is 0.92-1.00 mu F_z from 1.9 m/s down to 0.1 m/s (the
+// bound passes the peak slip 0.18 near 0.3 m/s) and 0.76 mu F_z at rest.
+TEST(TransientSlip, ALockedWheelBelowVLowSlidesAtTheLockedWheelForce) {
+  TransientParams p;
+  p.v_low = 2.0;
+  p.damping = 0.0;
+  const auto tire = paper();
+  const double fz = 4000.0, mu = 0.8;
+  const double s_adh = adhesion_slip(tire, fz, mu);
+  for (double v : {1.9, 1.0, 0.3, 0.01, 1e-5}) {
+    TransientState st{1.0};
+    advance(st, p, v, v, 0.001, s_adh);  // w = 0: v_s = V* = v
+    const double lim = s_adh + (1.0 - s_adh) * v / p.v_low;
+    EXPECT_NEAR(st.slip, lim, 1e-15) << v;  // the deflection is bounded
+    EXPECT_DOUBLE_EQ(st.force_slip, 1.0) << v;  // the force reads the sliding slip
+    const double f = transient_fx(tire, p, st, v, v, fz, mu, 0.001, 400.0);
+    const double closed = -mu * fz * std::sin(1.9 * std::atan(10.0 - 0.97 * (10.0 - std::atan(10.0))));  // eq. (9) at s = 1
+    EXPECT_NEAR(f, closed, 1e-9 * fz) << v;
+    EXPECT_NEAR(f / (mu * fz), -0.9145, 1e-4);
+  }
+  // At rest (v_s = 0) nothing slides: the force is the spring's at the bound.
+  TransientState rest{1.0};
+  advance(rest, p, 0.0, 0.0, 0.001, s_adh);
+  EXPECT_DOUBLE_EQ(rest.force_slip, rest.slip);
+  // The wheel pushed the other way while deflected forward: the state leaves the bound, no sliding.
+  TransientState back{s_adh};
+  advance(back, p, -0.01, 0.01, 0.001, s_adh);
+  EXPECT_DOUBLE_EQ(back.force_slip, back.slip);
+  EXPECT_LT(back.slip, s_adh);
+}
+
 TEST(LowSpeedDamping, FadesOutSmoothlyByVLow) {
   TransientParams p;
   p.damping = 1000.0;

@@ -24,9 +24,12 @@ struct MagicFormulaCoeffs {
 };
 
 /// Pacejka '89 load-dependent longitudinal coefficients b0..b13 as commonly
-/// published: Fz in kN, slip in percent, force in N.
+/// published, in the set's own convention: Fz in kN, slip kappa in percent and
+/// positive in traction, F_x in N and forward positive:
+///   F_x = D sin(C atan(B phi)) + Sv, phi = (1 - E)(kappa + Sh) + (E/B) atan(B (kappa + Sh)),
 ///   C = b0, D = (b1 Fz + b2) Fz, BCD = (b3 Fz^2 + b4 Fz) exp(-b5 Fz),
-///   E = (b6 Fz^2 + b7 Fz + b8)(1 - b13 sign(s + Sh)), Sh = b9 Fz + b10, Sv = b11 Fz + b12.
+///   E = (b6 Fz^2 + b7 Fz + b8)(1 - b13 sign(kappa + Sh)), Sh = b9 Fz + b10, Sv = b11 Fz + b12.
+/// pacejka89() reads it at kappa = -100 s and returns the curve -F_x (docs/model.md).
 using Pacejka89Coeffs = std::array<double, 14>;
 
 enum class Model { Direct, Pacejka89 };
@@ -48,7 +51,9 @@ struct LongitudinalParams {
 /// Eq. (9) with direct coefficients: F(s) / Fz, dimensionless, sign of s.
 double mf_direct(const MagicFormulaCoeffs& c, double s);
 
-/// Pacejka '89 longitudinal force in N for load fz_n (N) and slip s (ratio, not percent).
+/// Pacejka '89 curve in N for load fz_n (N) and the paper's slip s (ratio, positive
+/// braking): -F_x(kappa = -100 s) of the published form above, so the sign of s
+/// where the shifts are zero; a free-rolling wheel (s = 0, S_h = 0) gets -S_v (fx = +S_v).
 double pacejka89(const Pacejka89Coeffs& b, double fz_n, double s);
 
 /// Nominal curve F0(s) at mu0, N, sign of s (positive in braking).
@@ -74,8 +79,8 @@ double slip_stiffness(const LongitudinalParams& p, double fz_n, double mu);
 /// Slip at which |curve_force| peaks on a road of friction mu, 1, a magnitude
 /// measured from the horizontal shift: the first x > 0 with C atan(B phi(x)) = pi/2
 /// (eq. 9; for C <= 1, which has no peak, where atan(B phi) reaches 95 % of pi/2).
-/// Pacejka '89: at the load fz_n (N), with E for slip of the sign of `direction`
-/// (b13), converted from percent. Times mu/mu0 under the Pacejka similarity (the
+/// Pacejka '89: at the load fz_n (N), with E for paper slip of the sign of `direction`
+/// (b13; braking, direction > 0, is kappa < 0 in the set's convention), converted from percent. Times mu/mu0 under the Pacejka similarity (the
 /// peak slip scales with mu), unchanged under the linear one. Used to normalise
 /// the slips of the friction ellipse (combined.hpp).
 double peak_slip(const LongitudinalParams& p, double fz_n, double mu, double direction = 1.0);

@@ -23,9 +23,14 @@
 // linearly with V* to 1 at v_low, above which it never binds (|s| <= 1):
 //   |s_t| <= s_adh + (1 - s_adh) min(1, V* / v_low).
 //
+// The bound limits the deflection, not the friction: while it binds the patch slides
+// and the force is the sliding friction at the kinematic slip, F(v_s / V*) (a locked
+// wheel: F(1)), not F at the bound (near the peak for s_adh ~ the peak slip). Where it
+// does not bind the force is read at s_t (TransientState::force_slip).
+//
 // Force on the wheel, forward positive:
 //
-//   fx = clamp(-F(s_t; mu, Fz) - c_imp v_s, +-max(|F|, F_peak)),
+//   fx = clamp(-F(s_f; mu, Fz) - c_imp v_s, +-max(|F|, F_peak)),  s_f = force_slip,
 //   c_low(V*) = c0 (1 + cos(pi V* / v_low)) / 2   for V* < v_low, else 0,
 //   c_imp = c_low / (1 + c_low dt / m_d),
 //
@@ -48,7 +53,12 @@ struct TransientParams {
 };
 
 struct TransientState {
-  double slip = 0.0;  ///< transient slip s_t, paper sign (positive braking), 1
+  double slip = 0.0;        ///< transient slip s_t, paper sign (positive braking), 1
+  /// The slip the force is read at, 1: s_t while the patch adheres; while the adhesion
+  /// limit binds (the patch slides, |s_t| held at the bound with v_s pushing it further)
+  /// the kinematic slip v_s / V* of eq. (6), so a sliding locked wheel gets F(1) down to
+  /// rest instead of the force at the bound (advance() sets it).
+  double force_slip = 0.0;
 };
 
 /// Advance s_t over dt (s) with the slip velocity v_s = v - r w (m/s) and
