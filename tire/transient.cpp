@@ -16,6 +16,7 @@ void advance(TransientState& st, const TransientParams& p, double v_s, double v_
     st.slip = s_eq + (st.slip - s_eq) * std::exp(-a * dt);
   }
   st.force_slip = st.slip;
+  st.sliding = false;
   if (v_ref < p.v_low) {
     const double lim = s_adh + (1.0 - s_adh) * v_ref / p.v_low;  // adhesion limit of the patch deflection
     if (std::abs(st.slip) > lim) {
@@ -25,7 +26,8 @@ void advance(TransientState& st, const TransientParams& p, double v_s, double v_
       // spring holds at the bound.
       st.slip = std::clamp(st.slip, -lim, lim);
       const double s_kin = v_ref > 0.0 ? v_s / v_ref : 0.0;
-      st.force_slip = (s_kin * st.slip > 0.0 && std::abs(s_kin) > lim) ? s_kin : st.slip;
+      st.sliding = s_kin * st.slip > 0.0 && std::abs(s_kin) > lim;
+      st.force_slip = st.sliding ? s_kin : st.slip;
     }
   }
 }
@@ -45,7 +47,7 @@ double low_speed_damping(const TransientParams& p, double v_ref) {
 double transient_fx(const LongitudinalParams& tire, const TransientParams& p, const TransientState& st,
                     double v_s, double v_ref, double fz_n, double mu, double dt, double m_d) {
   const double f = fx(tire, st.force_slip, fz_n, mu);
-  const double c_low = low_speed_damping(p, v_ref);
+  const double c_low = st.sliding ? 0.0 : low_speed_damping(p, v_ref);  // a sliding patch: friction alone
   if (c_low == 0.0) return f;
   const double c = c_low / (1.0 + c_low * dt / m_d);  // implicit in v_s: stable at any dt
   // The damping stands in for the patch's own hysteresis; it may not push the

@@ -146,7 +146,7 @@ void BulletCar::apply_forces(std::span<const WheelActuation> act, double steer, 
       const double peak = tp_.tir ? std::max(std::abs(mf0.mux), std::abs(mf0.muy)) * fz : tire::peak_force(tp_.tire, fz, mu);
       const double cap = std::max(std::hypot(fx, fy), peak);
       const double m_d = w.contact.wheel_held ? mass_ / 4.0 : 1.0 / (4.0 / mass_ + r * r / tp_.inertia);
-      const double cx = tire::low_speed_damping(tp_.transient, v_ref);
+      const double cx = ts.sliding ? 0.0 : tire::low_speed_damping(tp_.transient, v_ref);  // sliding: friction alone
       if (cx > 0.0) fx = std::clamp(fx - cx / (1.0 + cx * dt / m_d) * v_s, -cap, cap);
       const double cyl = c_lat_ * (tire::low_speed_damping(tp_.transient, v_ref) / std::max(tp_.transient.damping, 1e-300));
       if (cyl > 0.0) fy = std::clamp(fy - cyl / (1.0 + cyl * dt * 4.0 / mass_) * v_cy, -cap, cap);

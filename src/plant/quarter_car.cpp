@@ -88,7 +88,7 @@ double tir_transient_fx(const QuarterCarParams& p, tire::TransientState& ts, dou
   tire::advance(ts, p.transient, v_s, v_ref, dt, s_adh);
   if (!(fz > 0.0)) return 0.0;
   const double f = tir_longitudinal(p, ts.force_slip, fz, v, mu).fx;
-  const double c_low = tire::low_speed_damping(p.transient, v_ref);
+  const double c_low = ts.sliding ? 0.0 : tire::low_speed_damping(p.transient, v_ref);  // sliding: friction alone
   if (c_low == 0.0) return f;
   const double c = c_low / (1.0 + c_low * dt / m_d);
   const double cap = std::max(std::abs(f), peak);

@@ -80,6 +80,34 @@ TEST(QuarterCar, LockedWheelDecelerationMatchesTheAnalyticValueOde) { check_lock
 TEST(QuarterCar, LockedWheelDecelerationMatchesTheAnalyticValueBullet) { check_locked_decel("bullet"); }
 TEST(QuarterCar, LockedWheelDecelerationMatchesTheAnalyticValueBulletHinge) { check_locked_decel("bullet_hinge"); }
 
+// Below low_speed_velocity (2 m/s) a locked wheel still slides at F(1): the same
+// analytic deceleration down to 5 cm/s (where the rolling resistance and drag begin to
+// fade). The defect: the patch's adhesion bound and the low-speed damping (capped at
+// the peak) gave the peak mu F_z, 7.95 against 7.28 m/s^2 here.
+TEST(QuarterCar, LockedWheelSlidesAtTheLockedWheelForceBelowTheLowSpeed) {
+  for (const char* plant : {"ode", "bullet"}) {
+    const Scenario sc = scenario({std::string("sim.plant=") + plant, "driver.brake_torque=5000", "initial.speed=3"});
+    auto p = make_plant(sc);
+    const QuarterCarParams qp = quarter_car_params(sc);
+    ASSERT_EQ(qp.transient.v_low, 2.0);
+    ASSERT_GT(qp.transient.damping, 0.0);  // auto: the damping is on
+    int checked = 0;
+    for (int i = 0; i < 3000 && p->state().v > 0.06; ++i) {
+      step1(*p, {5000.0, 0.0});
+      const PlantState& s = p->state();
+      if (s.v > 1.9 || s.t < 0.05) continue;
+      ASSERT_LT(std::abs(s.wheels[0].omega), 1e-12) << plant << " t = " << s.t;
+      const double v = s.v - 0.5 * s.a * 0.001;
+      const double fz = qp.mass * qp.gravity;
+      const double expected =
+          -(0.8 * tire::mf_direct(qp.tire.direct, 1.0) * fz + (qp.c1 + qp.c2 * v * v) * fz + qp.air_drag * v * v) / qp.mass;
+      EXPECT_NEAR(s.a, expected, 2e-3 * std::abs(expected)) << plant << " v = " << v;
+      ++checked;
+    }
+    EXPECT_GT(checked, 200) << plant;
+  }
+}
+
 TEST(QuarterCar, BulletStaticLoadIsMgAndNothingMovesAtRest) {
   const Scenario sc = scenario({"initial.speed=0"});
   auto p = make_plant(sc);

@@ -69,25 +69,30 @@ TEST(TransientSlip, AdhesionLimitBindsOnlyAtLowSpeed) {
 TEST(TransientSlip, ALockedWheelBelowVLowSlidesAtTheLockedWheelForce) {
   TransientParams p;
   p.v_low = 2.0;
-  p.damping = 0.0;
   const auto tire = paper();
   const double fz = 4000.0, mu = 0.8;
   const double s_adh = adhesion_slip(tire, fz, mu);
+  // With and without the low-speed damping (34.5 kN s/m: the paper's auto value): a
+  // sliding patch has no damping, which would add c v_s up to the peak mu F_z.
+  for (double c0 : {0.0, 34500.0})
   for (double v : {1.9, 1.0, 0.3, 0.01, 1e-5}) {
+    p.damping = c0;
     TransientState st{1.0};
     advance(st, p, v, v, 0.001, s_adh);  // w = 0: v_s = V* = v
     const double lim = s_adh + (1.0 - s_adh) * v / p.v_low;
     EXPECT_NEAR(st.slip, lim, 1e-15) << v;  // the deflection is bounded
     EXPECT_DOUBLE_EQ(st.force_slip, 1.0) << v;  // the force reads the sliding slip
+    EXPECT_TRUE(st.sliding) << v;
     const double f = transient_fx(tire, p, st, v, v, fz, mu, 0.001, 400.0);
     const double closed = -mu * fz * std::sin(1.9 * std::atan(10.0 - 0.97 * (10.0 - std::atan(10.0))));  // eq. (9) at s = 1
-    EXPECT_NEAR(f, closed, 1e-9 * fz) << v;
+    EXPECT_NEAR(f, closed, 1e-9 * fz) << v << " c0 " << c0;
     EXPECT_NEAR(f / (mu * fz), -0.9145, 1e-4);
   }
   // At rest (v_s = 0) nothing slides: the force is the spring's at the bound.
   TransientState rest{1.0};
   advance(rest, p, 0.0, 0.0, 0.001, s_adh);
   EXPECT_DOUBLE_EQ(rest.force_slip, rest.slip);
+  EXPECT_FALSE(rest.sliding);
   // The wheel pushed the other way while deflected forward: the state leaves the bound, no sliding.
   TransientState back{s_adh};
   advance(back, p, -0.01, 0.01, 0.001, s_adh);

@@ -31,6 +31,7 @@
 // Force on the wheel, forward positive:
 //
 //   fx = clamp(-F(s_f; mu, Fz) - c_imp v_s, +-max(|F|, F_peak)),  s_f = force_slip,
+//   and fx = -F(v_s / V*) without the damping while the patch slides at the bound,
 //   c_low(V*) = c0 (1 + cos(pi V* / v_low)) / 2   for V* < v_low, else 0,
 //   c_imp = c_low / (1 + c_low dt / m_d),
 //
@@ -59,6 +60,10 @@ struct TransientState {
   /// the kinematic slip v_s / V* of eq. (6), so a sliding locked wheel gets F(1) down to
   /// rest instead of the force at the bound (advance() sets it).
   double force_slip = 0.0;
+  /// The patch slides at the adhesion bound (force_slip is the kinematic slip): no
+  /// low-speed damping then, which stands for the adhering patch's hysteresis (it
+  /// would add c v_s to the sliding friction, up to the peak).
+  bool sliding = false;
 };
 
 /// Advance s_t over dt (s) with the slip velocity v_s = v - r w (m/s) and
