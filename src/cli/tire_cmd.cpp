@@ -48,7 +48,7 @@ struct TireUnderTest {
   TireSpec spec;           // a scenario's section (the lon, lat, combined keys)
   double pressure = 0.0;   // Pa; 0: the file's INFLPRES
   double mu0 = 1.0;        // the friction the coefficients describe
-  double mu_road = 1.0;    // the scenario's road at t = 0, x = 0 (a .tir: mu0)
+  double mu_road = 0.5;    // the scenario's road at t = 0, x = 0 (a .tir file alone: 0.5 mu0, to show the methods apart)
   double fz_nom = 0.0;     // N: FNOMIN, or the scenario's static load per wheel
   double vx = 20.0;        // m/s: LONGVL (a .tir) or the scenario's initial speed
   tire::RoadFriction friction = tire::RoadFriction::ScalingFactors;

@@ -70,6 +70,13 @@ if command -v gnuplot >/dev/null 2>&1; then
     [ -s "plot/$f.png" ] || fail "--plot wrote no $f.png"
   done
 fi
+head -1 plot/road_friction.csv | grep -q "scaling_mu=0.5,linear_mu=0.5,pacejka_mu=0.5" || fail "road_friction.csv of the .tir: $(head -1 plot/road_friction.csv)"
+python3 - plot/road_friction.csv <<'EOF2' || fail "road_friction.csv: the linear method is not (mu/mu0) F0"
+import csv, sys
+for r in csv.DictReader(open(sys.argv[1])):
+    f0, lin = float(r["mu0"]), float(r["linear_mu=0.5"])
+    assert abs(lin - 0.5 * f0) <= 1e-9 * 8313, r  # eq. (10): the whole curve times mu/mu0
+EOF2
 grep -q "| 6752 |" plot/tire.md || fail "tire.md has no row at F_z = FNOMIN: $(cat plot/tire.md)"
 if ! "$TL" tire "$PAPER" --plot plot2 >plot2.log 2>&1; then fail "tire --plot on the scenario: $(cat plot2.log)"; fi
 [ -s plot2/road_friction.csv ] || fail "no road_friction.csv for the scenario"
