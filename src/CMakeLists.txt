@@ -53,9 +53,12 @@ add_library(tl_core
   study/sweep_exec.cpp
   study/sweep_merge.cpp
   study/sweep_plots.cpp
+  study/sweep_store.cpp
 )
 target_include_directories(tl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tl_core PUBLIC tl_tire tl_controllers PRIVATE PkgConfig::BULLET yaml-cpp tl_warnings)
+# The sweep's results store (study/sweep_store.cpp): Debian libsqlite3-dev.
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+target_link_libraries(tl_core PUBLIC tl_tire tl_controllers PRIVATE PkgConfig::BULLET PkgConfig::SQLITE3 yaml-cpp tl_warnings)
 # Bullet's headers are not warning-clean under our flags.
 get_target_property(_bullet_inc PkgConfig::BULLET INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(tl_core SYSTEM PRIVATE ${_bullet_inc})

@@ -6,10 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace tl::sweep {
-struct Manifest;
-struct MergedRow;
-}  // namespace tl::sweep
+#include "tractionlab/study/sweep_merge.hpp"
 
 namespace tl::cli {
 
@@ -27,8 +24,8 @@ int schema_main(int argc, char** argv);  // schema_cmd.cpp
 
 /// OUT/sweep.csv and, with plots, OUT/plots/ for the --metric names; used by
 /// sweep once all runs are in, and by merge (merge_command.cpp).
-void write_sweep_outputs(const sweep::Manifest& m, const std::vector<sweep::MergedRow>& rows,
-                         const std::filesystem::path& out, bool plots, const std::vector<std::string>& metrics,
+/// Returns the counts of sweep.csv's rows.
+sweep::SweepCounts write_sweep_outputs(const sweep::Manifest& m, sweep::RowSource& rows, const std::filesystem::path& out, bool plots, const std::vector<std::string>& metrics,
                          bool quiet);
 
 }  // namespace tl::cli

@@ -19,18 +19,19 @@ namespace sw = tl::sweep;
 
 namespace tl::cli {
 
-void write_sweep_outputs(const sw::Manifest& m, const std::vector<sw::MergedRow>& rows, const fs::path& out, bool plots,
-                         const std::vector<std::string>& metrics, bool quiet) {
-  io::write_file_atomic((out / "sweep.csv").string(), sw::sweep_csv(m, rows), io::Writers::Shared);
-  if (!quiet) std::cout << "  table: " << (out / "sweep.csv").string() << " (" << rows.size() << " runs)\n";
-  if (!plots) return;
+sw::SweepCounts write_sweep_outputs(const sw::Manifest& m, sw::RowSource& rows, const fs::path& out, bool plots,
+                                    const std::vector<std::string>& metrics, bool quiet) {
+  const sw::SweepCounts c = sw::write_sweep_csv(rows, (out / "sweep.csv").string());  // streamed: no row held
+  if (!quiet) std::cout << "  table: " << (out / "sweep.csv").string() << " (" << c.rows << " runs)\n";
+  if (!plots) return c;
   if (!report::gnuplot_available()) {
     std::cerr << "warning: gnuplot not found, no figures written (apt-get install gnuplot-nox)\n";
-    return;
+    return c;
   }
   const auto files = sw::write_sweep_plots(m, rows, (out / "plots").string(), metrics);
   if (!quiet)
     for (const auto& f : files) std::cout << "  figure: " << (out / "plots" / f).string() << "\n";
+  return c;
 }
 
 int merge_main(int argc, char** argv) {
@@ -60,16 +61,11 @@ int merge_main(int argc, char** argv) {
       io::write_file_atomic((od / "manifest.json").string(), m.text, io::Writers::Shared);
     else if (sw::read_manifest(out).text != m.text)
       throw sw::SweepError(out + " holds a different sweep (manifest.json differs)");
-    const auto rows = sw::collect(m, dirs);
-    std::size_t missing = 0, failed = 0;
-    for (const auto& r : rows) {
-      missing += r.status == "missing";
-      failed += r.status != "ok" && r.status != "missing";
-    }
-    write_sweep_outputs(m, rows, od, plots, metrics, quiet);
-    if (!quiet) std::cout << "merge: " << rows.size() << " runs, " << failed << " not ok, " << missing << " missing\n";
-    if (missing) {
-      std::cerr << prefix << missing << " runs have no result yet (status missing in sweep.csv)\n";
+    sw::RowSource rows(m, dirs);  // the shard databases checked here (exit 2 if foreign or corrupt)
+    const sw::SweepCounts c = write_sweep_outputs(m, rows, od, plots, metrics, quiet);
+    if (!quiet) std::cout << "merge: " << c.rows << " runs, " << c.not_ok << " not ok, " << c.missing << " missing\n";
+    if (c.missing) {
+      std::cerr << prefix << c.missing << " runs have no result yet (status missing in sweep.csv)\n";
       return kExitExpectationFailed;
     }
     return kExitOk;

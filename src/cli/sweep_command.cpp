@@ -2,7 +2,7 @@
 //   tractionlab sweep FILE [--out DIR] [--grid key=a:b:step | --grid key=v1,v2,...]...
 //                     [--samples N --seed S --vary key=uniform(a,b)|normal(m,s)|choice(v1,...)]...
 //                     [--set key=value]... [--compare] [-j N] [--shard I/N] [--csv] [--metric NAME]...
-//                     [--no-plots] [--quiet] [--dry-run]
+//                     [--store folders|sqlite] [--plan ARRAY] [--no-plots] [--quiet] [--dry-run]
 // Exit: 0 every run of this invocation has a summary (whatever its status), 1 a run
 // failed without one, 2 bad input, 4 an output cannot be written, 5 internal error.
 #include <sched.h>
@@ -33,7 +33,7 @@ namespace sw = tl::sweep;
 namespace tl::cli {
 namespace {
 
-// A sweep that runs lists every run in manifest.json and sweep.csv (in memory): at most this many.
+// The folders store lists every run in manifest.json (and writes a folder a run): at most this many.
 constexpr std::size_t kMaxListedRuns = 10000000;
 
 int default_jobs() {
@@ -68,14 +68,14 @@ std::string fmt_duration(double s) {
 int sweep_main(int argc, char** argv) {
   const std::string prefix = "tractionlab sweep: ";
   sw::SweepSpec spec;
-  std::string out;
+  std::string out, plan;
   int jobs = default_jobs();
   std::optional<sw::Shard> shard;
   bool csv = false, plots = true, quiet = false, dry = false;
+  sw::StoreKind store_kind = sw::StoreKind::Folders;
   std::vector<std::string> metrics;
-  std::string text;
+  std::string text, manifest;
   std::optional<sw::Expansion> expansion;
-  double per_run_bytes = 0.0;  // run/output_estimate.hpp, of the scenario with --set
   try {
     auto jobs_value = [&](const std::string& opt, const std::string& v) { jobs = static_cast<int>(parse_long(opt, v)); };
     OptionParser p(" for sweep");
@@ -92,6 +92,8 @@ int sweep_main(int argc, char** argv) {
         .value("-j", jobs_value, OptionParser::Attached)
         .value("--jobs", jobs_value)
         .value("--shard", [&](const std::string&, const std::string& v) { shard = sw::parse_shard(v); })
+        .value("--store", [&](const std::string&, const std::string& v) { store_kind = sw::parse_store(v); })
+        .value("--plan", [&](const std::string&, const std::string& v) { plan = v; })
         .flag("--csv", [&] { csv = true; })
         .value("--metric", [&](const std::string&, const std::string& v) { metrics.push_back(v); })
         .flag("--no-plots", [&] { plots = false; })
@@ -110,8 +112,9 @@ int sweep_main(int argc, char** argv) {
       for (const auto& k : metric_names()) known = known || k == mname;
       if (!known) throw sw::SweepError("--metric " + mname + ": unknown metric (expected a key of summary.json, docs/metrics.md)");
     }
-    if (!shard) shard = sw::shard_from_environment();
-    if (!shard) shard = sw::Shard{};
+    if (!plan.empty() && (shard || dry)) throw sw::SweepError("--plan " + plan + ": plans the whole sweep (expected no --shard or --dry-run with it)");
+    std::vector<long> plan_ids;
+    if (!plan.empty()) plan_ids = sw::parse_array_spec(plan);
 
     try {
       text = io::read_file(spec.file);
@@ -120,17 +123,21 @@ int sweep_main(int argc, char** argv) {
     }
     const Scenario base = load_scenario_text(text, spec.file, spec.sets);  // the file and --set alone
     expansion.emplace(spec);  // the runs as a stream: nothing is held per run
-    if (!dry && expansion->size() > kMaxListedRuns)
+    if (!dry && store_kind == sw::StoreKind::Folders && expansion->size() > kMaxListedRuns)
       throw sw::SweepError("the sweep has " + std::to_string(expansion->size()) +
-                           " runs; manifest.json and sweep.csv list every run, so a sweep that runs has at most 1e7 "
-                           "(--dry-run lists any number; split the sweep with --set or a smaller --samples)");
-    // Every expanded scenario, before anything runs (a dry run: those it lists, so
-    // that any number of runs streams).
-    const std::size_t first = dry ? static_cast<std::size_t>(shard->index) : 0;
-    const std::size_t stride = dry ? static_cast<std::size_t>(shard->count) : 1;
-    for (std::size_t i = first; i < expansion->size(); i += stride) sw::validate_run(spec, text, expansion->at(i));
+                           " runs; the folders store lists every run in manifest.json and writes a folder a run, so it "
+                           "runs at most 1e7 (use --store sqlite, which has no such limit; --dry-run lists any number)");
     if (out.empty()) out = (fs::path("results") / (base.name + "-sweep")).string();
-    per_run_bytes = run_output_bytes(base, csv);
+    if (!shard) shard = sw::shard_from_environment(out);
+    if (!shard) shard = sw::Shard{};
+    if (!plan.empty() && static_cast<long>(plan_ids.size()) > 0) shard = sw::Shard{};
+    if (dry) {
+      // Every listed scenario, before anything is listed (streamed: any number of runs).
+      for (std::size_t i = static_cast<std::size_t>(shard->index); i < expansion->size(); i += static_cast<std::size_t>(shard->count))
+        sw::validate_run(spec, text, expansion->at(i));
+    } else {
+      manifest = sw::manifest_json(spec, text, *expansion, store_kind);
+    }
   } catch (...) {
     return report_exception(prefix);
   }
@@ -148,36 +155,69 @@ int sweep_main(int argc, char** argv) {
     }
     return kExitOk;
   }
-  std::vector<sw::RunSpec> runs;  // at most kMaxListedRuns: the manifest lists them
-  std::vector<std::size_t> positions;
+
+  const fs::path od(out);
+  sw::ExecOptions opt;
+  opt.jobs = jobs;
+  opt.csv = csv;
+  opt.store = store_kind;
+  const std::string store_path = sw::shard_store_path(out, shard->index, shard->count);
+  std::unique_ptr<sw::ShardStore> store;
+  std::optional<sw::Executor> exec;
+  sw::CheckReport check;
+  const auto t_check = std::chrono::steady_clock::now();
   try {
-    runs = sw::expand(spec);
-    positions = sw::shard_positions(runs.size(), *shard);
+    // What is there already: the same sweep, its store (exit 2 if foreign or corrupt).
+    std::error_code ec;
+    if (fs::is_regular_file(od / "manifest.json", ec) && io::read_file((od / "manifest.json").string()) != manifest) {
+      std::cerr << prefix << (od / "manifest.json").string()
+                << " describes a different sweep (another scenario, axes, --set or --store); use another --out\n";
+      return kExitBadInput;
+    }
+    if (store_kind == sw::StoreKind::Sqlite && plan.empty()) store = sw::ShardStore::open_existing(store_path, manifest);
+    // Every run of this shard (with --plan: of the whole sweep) checked by the
+    // workers before anything is written: its scenario loads and validates, its output is estimated.
+    exec.emplace(spec, text, *expansion, *shard, out, opt);
+    if (!quiet && n_runs >= 10000) std::cerr << "sweep: checking the runs of shard " << shard->index << "/" << shard->count << "\n";
+    check = exec->check(store.get());
+  } catch (const sw::StoreBusy& e) {
+    std::cerr << prefix << e.what() << "; rerun when it is done\n";
+    return kExitExpectationFailed;
   } catch (...) {
     return report_exception(prefix);
   }
+  const double check_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_check).count();
   // What this shard's runs will write, before anything is (exit 2 if it cannot fit).
-  if (const auto avail = free_bytes(out); avail && per_run_bytes * static_cast<double>(positions.size()) > *avail) {
-    std::cerr << prefix << "the " << positions.size() << " runs of this shard may write up to about "
-              << human_bytes(per_run_bytes * static_cast<double>(positions.size())) << " into " << out << ", which has "
-              << human_bytes(*avail) << " free; " << (csv ? "leave out --csv, " : "") << "shorten sim.duration or split the sweep\n";
+  if (const auto avail = free_bytes(out); plan.empty() && avail && check.bytes > *avail) {
+    std::cerr << prefix << "the " << check.todo << " runs to run of this shard may write up to about " << human_bytes(check.bytes)
+              << " into " << out << ", which has " << human_bytes(*avail) << " free; " << (csv ? "leave out --csv, " : "")
+              << "shorten sim.duration or split the sweep\n";
     return kExitBadInput;
   }
 
-  const fs::path od(out);
-  const std::string manifest = sw::manifest_json(spec, text, runs);
   try {
     fs::create_directories(od);
     std::error_code ec;
-    if (fs::is_regular_file(od / "manifest.json", ec)) {
-      if (io::read_file((od / "manifest.json").string()) != manifest) {
-        std::cerr << prefix << (od / "manifest.json").string()
-                  << " describes a different sweep (another scenario, axes or --set); use another --out\n";
-        return kExitBadInput;
-      }
-    } else {
-      io::write_file_atomic((od / "manifest.json").string(), manifest, io::Writers::Shared);
+    if (!fs::is_regular_file(od / "manifest.json", ec)) io::write_file_atomic((od / "manifest.json").string(), manifest, io::Writers::Shared);
+    if (!plan.empty()) {
+      const auto ids = sw::parse_array_spec(plan);
+      io::write_file_atomic(sw::shard_map_path(out), sw::shard_map_text(plan, ids), io::Writers::Shared);
+      if (!quiet)
+        std::cout << "sweep: planned " << n_runs << " runs (every one checked, " << fmt_duration(check_s) << ") in " << ids.size()
+                  << " slices for --array=" << plan << ": " << sw::shard_map_path(out)
+                  << "\n  submit the same sweep with --out " << out << " as that array; each task takes its slice from the map\n";
+      return kExitOk;
     }
+    if (store_kind == sw::StoreKind::Sqlite && !store) {
+      fs::create_directories(od / "store");
+      store = sw::ShardStore::open_or_create(store_path, manifest, sw::columns(spec));
+    } else if (store) {  // opened for reading: now for writing too
+      store.reset();
+      store = sw::ShardStore::open_or_create(store_path, manifest, sw::columns(spec));
+    }
+  } catch (const sw::StoreBusy& e) {
+    std::cerr << prefix << e.what() << "; rerun when it is done\n";
+    return kExitExpectationFailed;
   } catch (...) {
     return report_exception(prefix);
   }
@@ -185,9 +225,6 @@ int sweep_main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   const bool tty = isatty(2);
   double last_print = -1e9;
-  sw::ExecOptions opt;
-  opt.jobs = jobs;
-  opt.csv = csv;
   if (!quiet)
     opt.progress = [&](std::size_t done, std::size_t total, std::size_t failed, const std::string&) {
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -206,9 +243,13 @@ int sweep_main(int argc, char** argv) {
   sw::ExecReport rep;
   try {
     if (!quiet)
-      std::cerr << "sweep: " << runs.size() << " runs, shard " << shard->index << "/" << shard->count << ": "
-                << positions.size() << " runs, " << jobs << " processes, into " << od.string() << "\n";
-    rep = sw::execute(spec, text, runs, positions, out, opt);
+      std::cerr << "sweep: " << n_runs << " runs, shard " << shard->index << "/" << shard->count << ": "
+                << check.todo + check.done << " runs, " << jobs << " processes, into " << od.string() << "\n";
+    exec.reset();  // the checking workers end; the run's own start with the progress callback
+    exec.emplace(spec, text, *expansion, *shard, out, opt);
+    rep = exec->run(store.get());
+    exec.reset();
+    store.reset();  // closed: the database leaves WAL mode, one plain file
   } catch (...) {
     return report_exception(prefix);
   }
@@ -223,13 +264,12 @@ int sweep_main(int argc, char** argv) {
   // When every run of the manifest has a result here, write the table and figures.
   try {
     const sw::Manifest m = sw::read_manifest(out);
-    const auto rows = sw::collect(m, {out});
-    std::size_t missing = 0;
-    for (const auto& r : rows) missing += r.status == "missing";
-    if (missing == 0) {
+    sw::RowSource rows(m, {out});
+    const sw::SweepCounts c = sw::count_rows(rows);
+    if (c.missing == 0) {
       write_sweep_outputs(m, rows, od, plots, metrics, quiet);
     } else if (!quiet) {
-      std::cout << "  " << missing << " of " << rows.size()
+      std::cout << "  " << c.missing << " of " << c.rows
                 << " runs of the sweep are in other shards; when all are done: tractionlab merge DIR...\n";
     }
   } catch (...) {

@@ -19,8 +19,11 @@
 #include "sweep_text.hpp"
 #include "tractionlab/io/read_file.hpp"
 #include "tractionlab/run/output_folder.hpp"
+#include "tractionlab/sim/simulation.hpp"
 #include "tractionlab/io/atomic_file.hpp"
+#include "tractionlab/run/output_estimate.hpp"
 #include "tractionlab/study/execute_run.hpp"
+#include "tractionlab/study/sweep_merge.hpp"
 
 namespace fs = std::filesystem;
 
@@ -63,31 +66,20 @@ bool record_error(const fs::path& dir, const std::string& why) {
   }
 }
 
-// The status byte a worker answers for a run that threw (its error in error.txt).
-constexpr int kRunThrew = 4;
-// ... and for a run whose folder another process is writing (a task resubmitted
-// while the first still runs): that process owns the folder, nothing is recorded.
-constexpr int kRunBusy = 5;
+// The codes a worker answers with (a run's own status is its RunStatus: 0, 1, 3).
+constexpr unsigned char kRunThrew = 4;  // an exception (folders: in error.txt; sqlite: in the payload)
+// ... a run whose folder another process is writing (a task resubmitted while the
+// first still runs): that process owns the folder, nothing is recorded.
+constexpr unsigned char kRunBusy = 5;
+constexpr unsigned char kValid = 6;     // check: the scenario loads (payload: the output estimate, a double)
+constexpr unsigned char kInvalid = 7;   // check: bad input (payload: the message)
+constexpr unsigned char kDone = 8;      // already complete (folders: a valid summary.json)
+constexpr unsigned char kInternal = 9;  // check: anything else thrown (payload: the message)
 
-// One run inside a worker process: the scenario with the run's overrides, its
-// folder written by execute_run (summary.json last, so a complete run is one with
-// a summary). Returns the run's status code (kRunThrew: an exception, recorded in
-// error.txt; if even that cannot be written, the sweep records the status).
-int run_one(const SweepSpec& spec, const std::string& text, const RunSpec& run, const fs::path& dir, bool csv) {
-  try {
-    std::vector<Override> ov = spec.sets;
-    for (auto& o : run.overrides()) ov.push_back(o);
-    const Scenario sc = load_scenario_text(text, spec.file, ov);
-    return static_cast<int>(execute_run(sc, dir.string(), csv, run.id).status);
-  } catch (const FolderBusy&) {
-    return kRunBusy;
-  } catch (const std::exception& e) {
-    record_error(dir, one_line(e.what()));
-  } catch (...) {
-    record_error(dir, "unknown exception");
-  }
-  return kRunThrew;
-}
+constexpr std::uint64_t kCheckBit = 1ULL << 63;
+
+// A SQLite row costs about this much in the shard's database (measured: docs/campaigns.md).
+constexpr double kStoreRowBytes = 600.0;
 
 bool read_all(int fd, void* p, std::size_t n) {
   char* c = static_cast<char*>(p);
@@ -101,43 +93,136 @@ bool read_all(int fd, void* p, std::size_t n) {
   return true;
 }
 
-// A worker: a process forked from the sweep that runs one run after another, the
-// positions handed to it over a pipe, each answered with the run's status byte.
-// A run that crashes takes its worker with it and no other run; the sweep starts
-// another worker. (A process a run cost ~10 ms of fork, page faults and symbol
-// binding on this machine, ten times the paper scenario's physics.)
-struct Worker {
-  pid_t pid = -1;
-  int to = -1, from = -1;               // the parent's ends of the two pipes
-  std::optional<std::size_t> current;  // the position it is running
+bool send_reply(int fd, unsigned char code, const std::string& payload) {
+  std::string frame(1 + sizeof(std::uint32_t), '\0');
+  frame[0] = static_cast<char>(code);
+  const auto n = static_cast<std::uint32_t>(payload.size());
+  std::memcpy(&frame[1], &n, sizeof n);
+  frame += payload;
+  return io::write_all(fd, frame.data(), frame.size());
+}
+
+bool read_reply(int fd, unsigned char& code, std::string& payload) {
+  char head[1 + sizeof(std::uint32_t)];
+  if (!read_all(fd, head, sizeof head)) return false;
+  code = static_cast<unsigned char>(head[0]);
+  std::uint32_t n = 0;
+  std::memcpy(&n, head + 1, sizeof n);
+  payload.resize(n);
+  return n == 0 || read_all(fd, payload.data(), n);
+}
+
+struct WorkerContext {
+  const SweepSpec& spec;
+  const std::string& text;
+  const Expansion& expansion;
+  fs::path out, runs_dir;
+  bool csv;
+  StoreKind store;
 };
 
-[[noreturn]] void worker_loop(const SweepSpec& spec, const std::string& text, const std::vector<RunSpec>& runs,
-                              const fs::path& runs_dir, bool csv, int in, int out) {
-  for (;;) {
-    std::uint64_t pos = 0;
-    if (!read_all(in, &pos, sizeof pos)) ::_exit(0);  // the sweep is done (or gone)
-    const RunSpec& r = runs[static_cast<std::size_t>(pos)];
-    const unsigned char code = static_cast<unsigned char>(run_one(spec, text, r, runs_dir / r.id, csv));
-    std::cout.flush();
-    if (!io::write_all(out, &code, 1)) ::_exit(0);
+Scenario load_run(const WorkerContext& c, const RunSpec& run) {
+  std::vector<Override> ov = c.spec.sets;
+  for (auto& o : run.overrides()) ov.push_back(o);
+  return load_scenario_text(c.text, c.spec.file, ov);
+}
+
+// Check one run in the worker: its scenario loads and validates; what it may write.
+std::pair<unsigned char, std::string> check_one(const WorkerContext& c, const RunSpec& run) {
+  if (c.store == StoreKind::Folders && run_complete(c.out.string(), run.id)) return {kDone, ""};
+  try {
+    const Scenario sc = load_run(c, run);
+    double bytes = 0.0;
+    if (c.store == StoreKind::Folders) bytes = run_output_bytes(sc, c.csv);
+    else bytes = kStoreRowBytes + (c.csv ? csv_rows(sc) * static_cast<double>(csv_columns(sc)) * kCsvBytesPerField : 0.0);
+    std::string p(sizeof bytes, '\0');
+    std::memcpy(p.data(), &bytes, sizeof bytes);
+    return {kValid, p};
+  } catch (const ScenarioError& e) {
+    return {kInvalid, "sweep run " + run.id + ": " + e.what()};
+  } catch (const std::exception& e) {
+    return {kInternal, "sweep run " + run.id + ": " + e.what()};
   }
+}
+
+// One run in the worker. Folders: the run's folder written by execute_run
+// (summary.json last, so a complete run is one with a summary; an exception in
+// error.txt). Sqlite: the result is the payload (the parent records it); the
+// time series, with --csv, still into the run's folder.
+std::pair<unsigned char, std::string> run_one(const WorkerContext& c, const RunSpec& run) {
+  const fs::path dir = c.runs_dir / run.id;
+  if (c.store == StoreKind::Folders) {
+    if (run_complete(c.out.string(), run.id)) return {kDone, ""};
+    std::error_code ec;
+    fs::remove(dir / "error.txt", ec);  // a retried run starts clean
+    try {
+      const Scenario sc = load_run(c, run);
+      return {static_cast<unsigned char>(execute_run(sc, dir.string(), c.csv, run.id).status), ""};
+    } catch (const FolderBusy&) {
+      return {kRunBusy, ""};
+    } catch (const std::exception& e) {
+      record_error(dir, one_line(e.what()));
+    } catch (...) {
+      record_error(dir, "unknown exception");
+    }
+    return {kRunThrew, ""};
+  }
+  StoredResult err;
+  err.status = "error";
+  try {
+    const Scenario sc = load_run(c, run);
+    RunResult r;
+    if (c.csv) {
+      r = execute_run(sc, dir.string(), true, run.id);
+    } else {
+      Simulation sim(sc, nullptr);
+      sim.run();
+      r = complete_result(sim);
+    }
+    return {static_cast<unsigned char>(r.status), encode_result(stored_result(r))};
+  } catch (const std::exception& e) {
+    err.error = one_line(e.what());
+  } catch (...) {
+    err.error = "unknown exception";
+  }
+  return {kRunThrew, encode_result(err)};
+}
+
+// A worker: a process forked from the sweep that checks or runs one run after
+// another, the positions handed to it over a pipe, each answered with a code and
+// a payload. A run that crashes takes its worker with it and no other run; the
+// sweep starts another worker. (A process a run cost ~10 ms of fork, page faults
+// and symbol binding on this machine, ten times the paper scenario's physics.)
+[[noreturn]] void worker_loop(const WorkerContext& c, int in, int out) {
+  for (;;) {
+    std::uint64_t word = 0;
+    if (!read_all(in, &word, sizeof word)) ::_exit(0);  // the sweep is done (or gone)
+    const RunSpec r = c.expansion.at(static_cast<std::size_t>(word & ~kCheckBit));
+    const auto [code, payload] = (word & kCheckBit) ? check_one(c, r) : run_one(c, r);
+    std::cout.flush();
+    if (!send_reply(out, code, payload)) ::_exit(0);
+  }
+}
+
+struct Worker {
+  pid_t pid = -1;
+  int to = -1, from = -1;              // the parent's ends of the two pipes
+  std::optional<std::size_t> current;  // the position it is working on
+};
+
+void close_fd(int& fd) {
+  if (fd >= 0) ::close(fd);
+  fd = -1;
 }
 
 }  // namespace
 
-ExecReport execute(const SweepSpec& spec, const std::string& scenario_text, const std::vector<RunSpec>& runs,
-                   const std::vector<std::size_t>& positions, const std::string& out, const ExecOptions& opt) {
-  ExecReport rep;
-  const fs::path runs_dir = fs::path(out) / "runs";
-  fs::create_directories(runs_dir);
-  std::vector<std::size_t> todo;
-  for (std::size_t p : positions) {
-    if (run_complete(out, runs[p].id)) ++rep.skipped;
-    else todo.push_back(p);
-  }
-  const std::size_t jobs = std::min(static_cast<std::size_t>(std::max(1, opt.jobs)), std::max<std::size_t>(todo.size(), 1));
-  std::vector<Worker> workers(jobs);
+struct Executor::Impl {
+  WorkerContext ctx;
+  Shard shard;
+  ExecOptions opt;
+  std::vector<Worker> workers;
+
   // A worker that died leaves a pipe without a reader: writing to it must fail
   // with EPIPE here, not end the sweep with SIGPIPE. Restored on the way out.
   struct IgnorePipe {
@@ -149,15 +234,14 @@ ExecReport execute(const SweepSpec& spec, const std::string& scenario_text, cons
     }
     ~IgnorePipe() { ::sigaction(SIGPIPE, &old, nullptr); }
   } ignore_pipe;
-  std::size_t next = 0, done = 0;
 
-  auto close_fd = [](int& fd) {
-    if (fd >= 0) ::close(fd);
-    fd = -1;
-  };
-  auto start = [&](Worker& w) {
+  void start(Worker& w) {
     int down[2], up[2];
-    if (::pipe(down) != 0 || ::pipe(up) != 0) throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
+    if (::pipe(down) != 0) throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
+    if (::pipe(up) != 0) {
+      ::close(down[0]), ::close(down[1]);
+      throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
+    }
     std::cout.flush();
     std::cerr.flush();
     std::fflush(nullptr);
@@ -170,7 +254,7 @@ ExecReport execute(const SweepSpec& spec, const std::string& scenario_text, cons
       }
       ::close(down[1]);
       ::close(up[0]);
-      worker_loop(spec, scenario_text, runs, runs_dir, opt.csv, down[0], up[1]);
+      worker_loop(ctx, down[0], up[1]);
     }
     ::close(down[0]);
     ::close(up[1]);
@@ -178,79 +262,216 @@ ExecReport execute(const SweepSpec& spec, const std::string& scenario_text, cons
     w.to = down[1];
     w.from = up[0];
     w.current.reset();
-  };
-  auto assign = [&](Worker& w) {
-    if (next >= todo.size()) {
-      close_fd(w.to);  // nothing left: the worker reads EOF and exits
-      return;
-    }
-    const std::size_t p = todo[next++];
-    const fs::path dir = runs_dir / runs[p].id;
-    fs::create_directories(dir);
-    std::error_code ec;
-    fs::remove(dir / "error.txt", ec);  // a retried run starts clean
-    if (w.pid < 0) start(w);
-    w.current = p;
-    const std::uint64_t pos = p;
-    if (!io::write_all(w.to, &pos, sizeof pos)) close_fd(w.to);  // it died: reaped below, the run recorded as failed
-  };
-  auto finish = [&](std::size_t p, const std::string& why_if_missing, bool busy = false) {
-    ++done;
-    const RunSpec& r = runs[p];
-    const fs::path dir = runs_dir / r.id;
-    if (busy) ++rep.busy;
-    else ++rep.ran;
-    if (!busy && !run_complete(out, r.id)) {
-      ++rep.failed;
-      std::error_code ec;
-      if (!fs::exists(dir / "error.txt", ec) && !record_error(dir, why_if_missing))
-        std::cerr << "tractionlab sweep: run " << r.id << ": " << why_if_missing << " (and cannot write "
-                  << (dir / "error.txt").string() << ")\n";
-    }
-    if (opt.progress) opt.progress(done, todo.size(), rep.failed, r.id);
-  };
+  }
 
-  for (Worker& w : workers) assign(w);
-  for (;;) {
-    std::vector<pollfd> fds;
-    std::vector<Worker*> who;
-    for (Worker& w : workers)
-      if (w.from >= 0) {
-        fds.push_back(pollfd{w.from, POLLIN, 0});
-        who.push_back(&w);
+  void reap(Worker& w, int& status) {
+    close_fd(w.from);
+    close_fd(w.to);
+    status = 0;
+    if (w.pid > 0)
+      while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
       }
-    if (fds.empty()) break;
-    if (::poll(fds.data(), fds.size(), -1) < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error(std::string("poll failed: ") + std::strerror(errno));
-    }
-    for (std::size_t i = 0; i < fds.size(); ++i) {
-      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      Worker& w = *who[i];
-      unsigned char code = 0;
-      if (read_all(w.from, &code, 1)) {
-        if (w.current) finish(*w.current, "exit status " + std::to_string(code) + " without a summary", code == kRunBusy);
-        w.current.reset();
-        assign(w);
-        continue;
+    w.pid = -1;
+  }
+
+  // Hand positions from next() (an optional position) to the workers, each reply to
+  // reply(pos, code, payload), each worker's death in the middle of pos to died(pos,
+  // why); until next() has nothing and no worker is busy. stop(): hand out no more.
+  template <class Next, class Reply, class Died>
+  void pump(std::uint64_t flag, Next next, Reply reply, Died died, const std::function<bool()>& stop) {
+    auto assign = [&](Worker& w) {
+      if (stop()) return;
+      const std::optional<std::size_t> p = next();
+      if (!p) return;
+      if (w.pid < 0) start(w);
+      w.current = *p;
+      const std::uint64_t word = *p | flag;
+      if (!io::write_all(w.to, &word, sizeof word)) close_fd(w.to);  // it died: reaped below
+    };
+    for (Worker& w : workers) assign(w);
+    for (;;) {
+      std::vector<pollfd> fds;
+      std::vector<Worker*> who;
+      for (Worker& w : workers)
+        if (w.from >= 0 && w.current) {
+          fds.push_back(pollfd{w.from, POLLIN, 0});
+          who.push_back(&w);
+        }
+      if (fds.empty()) break;
+      if (::poll(fds.data(), fds.size(), -1) < 0) {
+        if (errno == EINTR) continue;
+        throw std::runtime_error(std::string("poll failed: ") + std::strerror(errno));
       }
-      // EOF: the worker exited (no runs left) or died in the middle of a run.
-      close_fd(w.from);
-      close_fd(w.to);
-      int st = 0;
-      while (::waitpid(w.pid, &st, 0) < 0 && errno == EINTR) {
-      }
-      w.pid = -1;
-      if (w.current) {
+      for (std::size_t i = 0; i < fds.size(); ++i) {
+        if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+        Worker& w = *who[i];
+        unsigned char code = 0;
+        std::string payload;
+        if (read_reply(w.from, code, payload)) {
+          const std::size_t p = *w.current;
+          w.current.reset();
+          reply(p, code, payload);
+          assign(w);
+          continue;
+        }
+        // EOF: the worker died in the middle of its position.
+        int st = 0;
+        reap(w, st);
         const std::size_t p = *w.current;
         w.current.reset();
-        finish(p, WIFSIGNALED(st) ? std::string("terminated by signal ") + std::to_string(WTERMSIG(st)) + " (" +
-                                        signal_name(WTERMSIG(st)) + ")"
-                                  : "exit status " + std::to_string(WEXITSTATUS(st)) + " without a summary");
+        died(p, WIFSIGNALED(st) ? std::string("terminated by signal ") + std::to_string(WTERMSIG(st)) + " (" +
+                                      signal_name(WTERMSIG(st)) + ")"
+                                : "exit status " + std::to_string(WEXITSTATUS(st)) + " without a summary");
         assign(w);  // a new worker for what is left
       }
     }
   }
+
+  // The positions of the shard, one after another, skipping those the store holds.
+  struct Positions {
+    std::size_t next, stride, end;
+  };
+  std::optional<std::size_t> next_position(Positions& it, ShardStore* store) {
+    while (it.next < it.end) {
+      const std::size_t p = it.next;
+      it.next += it.stride;
+      if (store && store->done(p)) continue;
+      return p;
+    }
+    return std::nullopt;
+  }
+  Positions positions() const {
+    return {static_cast<std::size_t>(shard.index), static_cast<std::size_t>(shard.count), ctx.expansion.size()};
+  }
+  std::size_t skipped_by_store = 0;
+};
+
+Executor::Executor(const SweepSpec& spec, const std::string& scenario_text, const Expansion& expansion, const Shard& shard,
+                   const std::string& out, const ExecOptions& opt)
+    : impl_(new Impl{WorkerContext{spec, scenario_text, expansion, fs::path(out), fs::path(out) / "runs", opt.csv, opt.store},
+                     shard, opt, {}, {}}) {
+  const std::size_t in_shard =
+      expansion.size() > static_cast<std::size_t>(shard.index)
+          ? (expansion.size() - static_cast<std::size_t>(shard.index) + static_cast<std::size_t>(shard.count) - 1) /
+                static_cast<std::size_t>(shard.count)
+          : 0;
+  impl_->workers.resize(std::min(static_cast<std::size_t>(std::max(1, opt.jobs)), std::max<std::size_t>(in_shard, 1)));
+}
+
+Executor::~Executor() {
+  for (Worker& w : impl_->workers) close_fd(w.to);  // EOF: each worker exits after what it is doing
+  for (Worker& w : impl_->workers) {
+    int st = 0;
+    impl_->reap(w, st);
+  }
+}
+
+CheckReport Executor::check(ShardStore* store) {
+  CheckReport rep;
+  Impl& m = *impl_;
+  auto it = m.positions();
+  const std::size_t shard_runs = it.end > it.next ? (it.end - it.next + it.stride - 1) / it.stride : 0;
+  std::optional<std::pair<std::size_t, std::string>> bad, internal;
+  m.pump(
+      kCheckBit, [&] { return m.next_position(it, store); },
+      [&](std::size_t p, unsigned char code, const std::string& payload) {
+        if (code == kDone) {
+          ++rep.done;
+        } else if (code == kValid && payload.size() == sizeof(double)) {
+          double b = 0.0;
+          std::memcpy(&b, payload.data(), sizeof b);
+          rep.bytes += b;
+          ++rep.todo;
+        } else if (code == kInvalid) {
+          if (!bad || p < bad->first) bad = {p, payload};
+        } else {
+          if (!internal || p < internal->first) internal = {p, code == kInternal ? payload : "unexpected answer from a worker"};
+        }
+      },
+      [&](std::size_t p, const std::string& why) {
+        if (!internal || p < internal->first) internal = {p, "checking sweep run " + m.ctx.expansion.at(p).id + ": the worker was " + why};
+      },
+      [&] { return bad.has_value() || internal.has_value(); });
+  if (bad && (!internal || bad->first < internal->first)) throw SweepError(bad->second);
+  if (internal) throw std::runtime_error(internal->second);
+  rep.done = shard_runs - rep.todo;  // folders: kDone answers; sqlite: held by the store
+  return rep;
+}
+
+ExecReport Executor::run(ShardStore* store) {
+  ExecReport rep;
+  Impl& m = *impl_;
+  if (m.ctx.store == StoreKind::Sqlite && !store) throw std::logic_error("Executor::run: the sqlite store needs its database");
+  fs::create_directories(m.ctx.runs_dir.parent_path());
+  if (m.ctx.store == StoreKind::Folders || m.opt.csv) fs::create_directories(m.ctx.runs_dir);
+  auto it = m.positions();
+  const std::size_t shard_runs = it.end > it.next ? (it.end - it.next + it.stride - 1) / it.stride : 0;
+  std::size_t handed = 0, done = 0;
+  auto next = [&]() -> std::optional<std::size_t> {
+    auto p = m.next_position(it, m.ctx.store == StoreKind::Sqlite ? store : nullptr);
+    if (p) {
+      ++handed;
+      if (m.ctx.store == StoreKind::Folders) fs::create_directories(m.ctx.runs_dir / m.ctx.expansion.at(*p).id);
+    }
+    return p;
+  };
+  // Runs the store already holds are counted as skipped at the end (sqlite).
+  std::size_t total_hint = 0;
+  if (m.opt.progress) {
+    auto probe = m.positions();
+    while (m.next_position(probe, m.ctx.store == StoreKind::Sqlite ? store : nullptr)) ++total_hint;
+  }
+  auto finish = [&](std::size_t p, const RunSpec& r, bool failed_now, bool skipped, bool busy) {
+    ++done;
+    if (skipped) ++rep.skipped;
+    else if (busy) ++rep.busy;
+    else ++rep.ran;
+    if (failed_now) ++rep.failed;
+    (void)p;
+    if (m.opt.progress) m.opt.progress(done, total_hint, rep.failed, r.id);
+  };
+  m.pump(
+      0, next,
+      [&](std::size_t p, unsigned char code, const std::string& payload) {
+        const RunSpec r = m.ctx.expansion.at(p);
+        if (m.ctx.store == StoreKind::Sqlite) {
+          StoredResult res;
+          try {
+            res = decode_result(payload);
+          } catch (const std::exception& e) {
+            res = StoredResult{"error", std::string("exit status ") + std::to_string(code) + ": " + e.what(), {}};
+          }
+          store->put(p, r, res);
+          finish(p, r, res.status == "error", false, false);
+          return;
+        }
+        if (code == kDone) return finish(p, r, false, true, false);
+        if (code == kRunBusy) return finish(p, r, false, false, true);
+        bool failed = false;
+        if (!run_complete(m.ctx.out.string(), r.id)) {
+          failed = true;
+          const fs::path dir = m.ctx.runs_dir / r.id;
+          const std::string why = "exit status " + std::to_string(code) + " without a summary";
+          std::error_code ec;
+          if (!fs::exists(dir / "error.txt", ec) && !record_error(dir, why))
+            std::cerr << "tractionlab sweep: run " << r.id << ": " << why << " (and cannot write " << (dir / "error.txt").string() << ")\n";
+        }
+        finish(p, r, failed, false, false);
+      },
+      [&](std::size_t p, const std::string& why) {
+        const RunSpec r = m.ctx.expansion.at(p);
+        if (m.ctx.store == StoreKind::Sqlite) {
+          store->put(p, r, StoredResult{"error", why, {}});
+        } else {
+          const fs::path dir = m.ctx.runs_dir / r.id;
+          std::error_code ec;
+          if (!fs::exists(dir / "error.txt", ec) && !record_error(dir, why))
+            std::cerr << "tractionlab sweep: run " << r.id << ": " << why << " (and cannot write " << (dir / "error.txt").string() << ")\n";
+        }
+        finish(p, r, true, false, false);
+      },
+      [] { return false; });
+  if (m.ctx.store == StoreKind::Sqlite) rep.skipped += shard_runs - handed;
   return rep;
 }
 

@@ -29,11 +29,13 @@ std::uint64_t fnv1a64(const std::string& s) {
 
 }  // namespace
 
-std::string manifest_json(const SweepSpec& spec, const std::string& scenario_text, const std::vector<RunSpec>& runs) {
-  std::ostringstream o;
+namespace {
+
+// Everything before the run list (identical in /1 and /2 but for the format).
+void write_head(std::ostream& o, const SweepSpec& spec, const std::string& scenario_text, const char* format) {
   char hash[24];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a64(scenario_text)));
-  o << "{\n  \"format\": \"tractionlab-sweep/1\",\n";
+  o << "{\n  \"format\": \"" << format << "\",\n";
   o << "  \"file\": " << json_string(spec.file) << ",\n";
   o << "  \"scenario_fnv1a64\": \"" << hash << "\",\n";
   o << "  \"set\": [";
@@ -56,14 +58,38 @@ std::string manifest_json(const SweepSpec& spec, const std::string& scenario_tex
   o << "  \"columns\": [";
   const auto cols = columns(spec);
   for (std::size_t i = 0; i < cols.size(); ++i) o << (i ? ", " : "") << json_string(cols[i]);
-  o << "],\n  \"runs\": [";
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    o << (i ? ",\n" : "\n") << "    {\"id\": " << json_string(runs[i].id) << ", \"seed\": " << runs[i].seed << ", \"values\": {";
-    for (std::size_t k = 0; k < runs[i].values.size(); ++k)
-      o << (k ? ", " : "") << json_string(runs[i].values[k].first) << ": " << json_string(runs[i].values[k].second);
-    o << "}}";
-  }
+  o << "],\n";
+}
+
+void write_run(std::ostream& o, const RunSpec& r, bool first) {
+  o << (first ? "\n" : ",\n") << "    {\"id\": " << json_string(r.id) << ", \"seed\": " << r.seed << ", \"values\": {";
+  for (std::size_t k = 0; k < r.values.size(); ++k)
+    o << (k ? ", " : "") << json_string(r.values[k].first) << ": " << json_string(r.values[k].second);
+  o << "}}";
+}
+
+}  // namespace
+
+std::string manifest_json(const SweepSpec& spec, const std::string& scenario_text, const std::vector<RunSpec>& runs) {
+  std::ostringstream o;
+  write_head(o, spec, scenario_text, "tractionlab-sweep/1");
+  o << "  \"runs\": [";
+  for (std::size_t i = 0; i < runs.size(); ++i) write_run(o, runs[i], i == 0);
   o << (runs.empty() ? "]\n" : "\n  ]\n") << "}\n";
+  return o.str();
+}
+
+std::string manifest_json(const SweepSpec& spec, const std::string& scenario_text, const Expansion& e, StoreKind store) {
+  std::ostringstream o;
+  if (store == StoreKind::Sqlite) {
+    write_head(o, spec, scenario_text, "tractionlab-sweep/2");
+    o << "  \"store\": \"sqlite\",\n  \"runs\": " << e.size() << "\n}\n";
+    return o.str();
+  }
+  write_head(o, spec, scenario_text, "tractionlab-sweep/1");
+  o << "  \"runs\": [";
+  for (std::size_t i = 0; i < e.size(); ++i) write_run(o, e.at(i), i == 0);
+  o << (e.size() == 0 ? "]\n" : "\n  ]\n") << "}\n";
   return o.str();
 }
 
@@ -79,6 +105,33 @@ Manifest read_manifest(const std::string& dir) {
     for (const auto& g : root["grid"]) m.grid_keys.push_back(g["key"].as<std::string>());
     for (const auto& v : root["vary"]) m.vary_keys.push_back(v["key"].as<std::string>());
     m.compare = root["compare"].as<bool>();
+    const std::string format = root["format"] ? root["format"].as<std::string>() : "";
+    if (format == "tractionlab-sweep/2") {
+      // The axes alone: the runs are their expansion (the same code that wrote them).
+      auto spec = std::make_shared<SweepSpec>();
+      spec->file = root["file"].as<std::string>();
+      for (const auto& g : root["grid"]) {
+        GridAxis a;
+        a.key = g["key"].as<std::string>();
+        for (const auto& v : g["values"]) a.values.push_back(v.as<std::string>());
+        spec->grid.push_back(std::move(a));
+      }
+      spec->samples = root["samples"].as<long>();
+      if (spec->samples == 0) spec->samples = -1;
+      spec->seed = root["seed"].as<std::uint64_t>();
+      for (const auto& v : root["vary"])
+        spec->vary.push_back(parse_vary(v["key"].as<std::string>() + "=" + v["distribution"].as<std::string>()));
+      spec->compare = m.compare;
+      m.store = StoreKind::Sqlite;
+      m.expansion = std::make_shared<Expansion>(*spec);
+      m.spec = std::move(spec);
+      if (root["runs"].as<std::size_t>() != m.expansion->size())
+        throw SweepError(p.string() + ": not a sweep manifest (it says " + root["runs"].as<std::string>() + " runs, its axes give " +
+                         std::to_string(m.expansion->size()) + ")");
+      if (columns(*m.spec) != m.columns) throw SweepError(p.string() + ": not a sweep manifest (its columns do not match its axes)");
+      return m;
+    }
+    if (format != "tractionlab-sweep/1") throw SweepError(p.string() + ": not a sweep manifest (format '" + format + "', expected tractionlab-sweep/1 or /2)");
     for (const auto& r : root["runs"]) {
       RunSpec rs;
       rs.id = r["id"].as<std::string>();
@@ -88,6 +141,10 @@ Manifest read_manifest(const std::string& dir) {
     }
   } catch (const YAML::Exception& e) {
     throw SweepError(p.string() + ": not a sweep manifest (" + e.msg + ")");
+  } catch (const SweepError& e) {
+    const std::string w = e.what();
+    if (w.rfind(p.string(), 0) == 0) throw;
+    throw SweepError(p.string() + ": not a sweep manifest (" + w + ")");
   }
   std::sort(m.runs.begin(), m.runs.end(), [](const RunSpec& x, const RunSpec& y) { return x.id < y.id; });
   return m;

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <optional>
+#include <set>
+#include <tuple>
 #include <sstream>
 
 #include "sweep_text.hpp"
@@ -26,51 +29,101 @@ std::string value_of(const MergedRow& r, const std::string& col) {
   return "";
 }
 
-// Sorted distinct values of a column, numerically when all are numbers.
-std::vector<std::string> levels(const std::vector<MergedRow>& rows, const std::string& col) {
-  std::vector<std::string> v;
-  for (const auto& r : rows) {
-    const std::string x = value_of(r, col);
-    if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
-  }
+// Sorted distinct values of a column (in first appearance order, then numerically
+// when all are numbers).
+void sort_levels(std::vector<std::string>& v) {
   bool numeric = std::all_of(v.begin(), v.end(), [](const std::string& s) { return to_number(s).has_value(); });
   if (numeric) std::sort(v.begin(), v.end(), [](const std::string& a, const std::string& b) { return *to_number(a) < *to_number(b); });
-  return v;
 }
+
+struct Acc {
+  double s = 0.0;
+  int n = 0;
+  std::optional<double> mean() const { return n ? std::optional<double>(s / n) : std::nullopt; }
+};
 
 }  // namespace
 
-std::vector<std::string> write_sweep_plots(const Manifest& m, const std::vector<MergedRow>& rows,
-                                           const std::string& plots_dir, const std::vector<std::string>& metrics) {
+std::vector<std::string> write_sweep_plots(const Manifest& m, RowSource& src, const std::string& plots_dir,
+                                           const std::vector<std::string>& metrics) {
   const fs::path pd(plots_dir);
   fs::create_directories(pd);
   const std::vector<std::string> arms = m.compare ? std::vector<std::string>{"on", "off"} : std::vector<std::string>{""};
-  auto arm_ok = [&](const MergedRow& r, const std::string& arm) { return arm.empty() || value_of(r, "arm") == arm; };
   auto metric_of = [](const MergedRow& r, const std::string& name) -> std::optional<double> {
     auto it = r.metrics.find(name);
     return it == r.metrics.end() ? std::nullopt : to_number(it->second);
   };
+  // One pass: the grid keys' levels, and for each metric whether any run has it, the
+  // sums of its cells (x level, y level, arm) in row order, and its range.
+  const std::string kx = m.grid_keys.size() >= 1 ? m.grid_keys[0] : "", ky = m.grid_keys.size() >= 2 ? m.grid_keys[1] : "";
+  std::vector<std::string> lx, ly;
+  std::set<std::string> seen_x, seen_y;
+  struct PerMetric {
+    bool any = false;
+    std::map<std::tuple<std::string, std::string, std::string>, Acc> cells;
+    double lo = INFINITY, hi = -INFINITY;
+    std::size_t n = 0;
+  };
+  std::map<std::string, PerMetric> pm;
+  for (const auto& metric : metrics) pm[metric];
+  src.for_each([&](const MergedRow& r) {
+    const std::string x = kx.empty() ? "" : value_of(r, kx), y = ky.empty() ? "" : value_of(r, ky);
+    if (!kx.empty() && seen_x.insert(x).second) lx.push_back(x);
+    if (!ky.empty() && seen_y.insert(y).second) ly.push_back(y);
+    const std::string arm = m.compare ? value_of(r, "arm") : "";
+    for (auto& [metric, a] : pm) {
+      const auto v = metric_of(r, metric);
+      if (!v) continue;
+      a.any = true;
+      Acc& c = a.cells[{x, y, arm}];
+      c.s += *v, ++c.n;
+      a.lo = std::min(a.lo, *v), a.hi = std::max(a.hi, *v), ++a.n;
+    }
+  });
+  sort_levels(lx);
+  sort_levels(ly);
+  auto cell = [&](const PerMetric& a, const std::string& x, const std::string& y, const std::string& arm) -> std::optional<double> {
+    if (!arm.empty()) {
+      auto it = a.cells.find({x, y, arm});
+      return it == a.cells.end() ? std::nullopt : it->second.mean();
+    }
+    // No arms: every row is in the cell (the arm is "" in the key).
+    auto it = a.cells.find({x, y, ""});
+    return it == a.cells.end() ? std::nullopt : it->second.mean();
+  };
+  // Histograms (Monte Carlo): a second pass once each metric's range is known.
+  std::map<std::string, std::vector<std::vector<long>>> hist;
+  std::map<std::string, std::pair<std::size_t, double>> hist_bins;  // bins, width
+  if (!m.vary_keys.empty()) {
+    for (auto& [metric, a] : pm) {
+      if (!a.any) continue;
+      const std::size_t bins = std::clamp<std::size_t>(static_cast<std::size_t>(2.0 * std::sqrt(static_cast<double>(a.n / arms.size()))), 8, 40);
+      const double w = a.hi > a.lo ? (a.hi - a.lo) / static_cast<double>(bins) : 1.0;
+      hist_bins[metric] = {bins, w};
+      hist[metric].assign(arms.size(), std::vector<long>(bins, 0));
+    }
+    if (!hist.empty())
+      src.for_each([&](const MergedRow& r) {
+        const std::string arm = m.compare ? value_of(r, "arm") : "";
+        for (auto& [metric, count] : hist) {
+          const auto v = metric_of(r, metric);
+          if (!v) continue;
+          const auto [bins, w] = hist_bins[metric];
+          const double lo = pm[metric].lo;
+          for (std::size_t a = 0; a < arms.size(); ++a)
+            if (arms[a].empty() || arm == arms[a]) ++count[a][std::min(bins - 1, static_cast<std::size_t>((*v - lo) / w))];
+        }
+      });
+  }
   std::ostringstream gp;
   gp << "set terminal pngcairo noenhanced size 1200,480 font 'DejaVu Sans,10'\nset datafile missing 'NaN'\n";
   std::vector<std::string> files;
   auto num = [](std::optional<double> v) { return v ? shortest(*v) : std::string("NaN"); };
 
   for (const auto& metric : metrics) {
-    if (std::none_of(rows.begin(), rows.end(), [&](const MergedRow& r) { return metric_of(r, metric).has_value(); }))
-      continue;  // null everywhere (say, no run stopped): nothing to draw
-    // Mean of the metric over the rows matching pred.
-    auto mean = [&](auto pred) -> std::optional<double> {
-      double s = 0;
-      int n = 0;
-      for (const auto& r : rows)
-        if (pred(r))
-          if (auto v = metric_of(r, metric)) s += *v, ++n;
-      if (!n) return std::nullopt;
-      return s / n;
-    };
+    const PerMetric& pa = pm[metric];
+    if (!pa.any) continue;  // null everywhere (say, no run stopped): nothing to draw
     if (m.grid_keys.size() >= 2) {
-      const std::string kx = m.grid_keys[0], ky = m.grid_keys[1];
-      const auto lx = levels(rows, kx), ly = levels(rows, ky);
       std::ostringstream dat;
       double lo = INFINITY, hi = -INFINITY, dmax = 0.0;
       for (std::size_t j = 0; j < ly.size(); ++j) {
@@ -78,7 +131,7 @@ std::vector<std::string> write_sweep_plots(const Manifest& m, const std::vector<
           dat << i << " " << j;
           std::vector<std::optional<double>> vals;
           for (const auto& arm : arms) {
-            vals.push_back(mean([&](const MergedRow& r) { return arm_ok(r, arm) && value_of(r, kx) == lx[i] && value_of(r, ky) == ly[j]; }));
+            vals.push_back(cell(pa, lx[i], ly[j], arm));
             if (vals.back()) lo = std::min(lo, *vals.back()), hi = std::max(hi, *vals.back());
             dat << " " << num(vals.back());
           }
@@ -116,12 +169,10 @@ std::vector<std::string> write_sweep_plots(const Manifest& m, const std::vector<
       gp << "unset multiplot\n";
       files.push_back(base + ".png");
     } else if (m.grid_keys.size() == 1) {
-      const std::string kx = m.grid_keys[0];
-      const auto lx = levels(rows, kx);
       std::ostringstream dat;
       for (std::size_t i = 0; i < lx.size(); ++i) {
         dat << i;
-        for (const auto& arm : arms) dat << " " << num(mean([&](const MergedRow& r) { return arm_ok(r, arm) && value_of(r, kx) == lx[i]; }));
+        for (const auto& arm : arms) dat << " " << num(cell(pa, lx[i], "", arm));
         dat << "\n";
       }
       const std::string base = "line_" + metric;
@@ -140,18 +191,10 @@ std::vector<std::string> write_sweep_plots(const Manifest& m, const std::vector<
     }
     if (!m.vary_keys.empty()) {
       // Histogram of the Monte Carlo samples, one bar set per arm, common bins.
-      double lo = INFINITY, hi = -INFINITY;
-      std::size_t n = 0;
-      for (const auto& r : rows)
-        if (auto v = metric_of(r, metric)) lo = std::min(lo, *v), hi = std::max(hi, *v), ++n;
-      const std::size_t bins = std::clamp<std::size_t>(static_cast<std::size_t>(2.0 * std::sqrt(static_cast<double>(n / arms.size()))), 8, 40);
-      const double w = hi > lo ? (hi - lo) / static_cast<double>(bins) : 1.0;
-      std::vector<std::vector<long>> count(arms.size(), std::vector<long>(bins, 0));
-      for (const auto& r : rows)
-        for (std::size_t a = 0; a < arms.size(); ++a)
-          if (arm_ok(r, arms[a]))
-            if (auto v = metric_of(r, metric))
-              ++count[a][std::min(bins - 1, static_cast<std::size_t>((*v - lo) / w))];
+      const double lo = pa.lo;
+      const std::size_t n = pa.n;
+      const auto [bins, w] = hist_bins[metric];
+      const auto& count = hist[metric];
       std::ostringstream dat;
       for (std::size_t b = 0; b < bins; ++b) {
         dat << shortest(lo + (static_cast<double>(b) + 0.5) * w);

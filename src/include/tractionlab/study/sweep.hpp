@@ -28,3 +28,4 @@
 #include "tractionlab/study/sweep_plots.hpp"
 #include "tractionlab/study/sweep_shard.hpp"
 #include "tractionlab/study/sweep_spec.hpp"
+#include "tractionlab/study/sweep_store.hpp"
