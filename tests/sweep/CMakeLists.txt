@@ -14,3 +14,9 @@ set_tests_properties(sweep/end_to_end PROPERTIES TIMEOUT 120 LABELS sweep)
 add_test(NAME sweep/slurm_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_e2e.sh
          $<TARGET_FILE:tractionlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm-e2e)
 set_tests_properties(sweep/slurm_e2e PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "sweep;slurm" RUN_SERIAL TRUE)
+
+# The SQLite results store: equal to the folders store, shards merged, SIGKILL resume,
+# corrupt and foreign databases refused, per-run output estimate, sweep --plan.
+add_test(NAME sweep/store_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/store_e2e.sh
+         $<TARGET_FILE:tractionlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/store-e2e)
+set_tests_properties(sweep/store_e2e PROPERTIES TIMEOUT 180 LABELS sweep)
