@@ -22,3 +22,7 @@ add_dependencies(benchmarks tl_fleet_bench)
 add_executable(tl_raycast_vehicle raycast_vehicle.cpp)
 target_link_libraries(tl_raycast_vehicle PRIVATE PkgConfig::BULLET)
 add_dependencies(benchmarks tl_raycast_vehicle)
+# Issue 15 (campaigns): the physics of a sweep's runs alone (bench/sweep_overhead.sh).
+add_executable(tl_sweep_overhead sweep_overhead.cpp)
+target_link_libraries(tl_sweep_overhead PRIVATE tl_core yaml-cpp tl_warnings)
+add_dependencies(benchmarks tl_sweep_overhead)

@@ -63,10 +63,15 @@ void apply_override(YAML::Node& root, const Override& o, std::set<std::string>& 
   cur[parts.back()] = value;
 }
 
-std::vector<std::string> keys_of() {
-  std::vector<std::string> keys;  // the top-level keys, in the order of describe(Scenario)
-  for (const auto& row : schema_rows())
-    if (row.path.find('.') == std::string::npos) keys.push_back(row.path);
+const std::vector<std::string>& keys_of() {
+  // The top-level keys, in the order of describe(Scenario): the schema is fixed, so
+  // built once (a sweep loads a scenario per run: this was a quarter of a load).
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k;
+    for (const auto& row : schema_rows())
+      if (row.path.find('.') == std::string::npos) k.push_back(row.path);
+    return k;
+  }();
   return keys;
 }
 
@@ -217,14 +222,20 @@ YAML::Node parse_one_document(const std::string& text, const std::string& file) 
   YAML::Node root;
   try {
     root = YAML::Load(text);
-    std::stringstream in(text);
-    YAML::Parser parser(in);
-    DocumentCounter counter;
-    // At most two documents are looked at: the second is already an error.
-    for (int i = 0; i < 2 && parser.HandleNextDocument(counter); ++i) {
+    // The same text as the last one found to be one document (a sweep loads its
+    // file once a run) is not counted again.
+    static std::string last_single;
+    if (text != last_single) {
+      std::stringstream in(text);
+      YAML::Parser parser(in);
+      DocumentCounter counter;
+      // At most two documents are looked at: the second is already an error.
+      for (int i = 0; i < 2 && parser.HandleNextDocument(counter); ++i) {
+      }
+      if (counter.documents > 1)
+        fail_at(file, counter.second, "a second YAML document (expected one scenario per file: nothing after a '---' line)");
+      last_single = text;
     }
-    if (counter.documents > 1)
-      fail_at(file, counter.second, "a second YAML document (expected one scenario per file: nothing after a '---' line)");
   } catch (const YAML::ParserException& e) {
     fail_at(file, e.mark, "not valid YAML: " + e.msg + " (expected a YAML mapping of scenario keys)");
   }

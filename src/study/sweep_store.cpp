@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -171,14 +172,14 @@ sqlite3* open_db(const std::string& path, const std::string& manifest, const std
     const std::string pages = scalar(db, path, "PRAGMA page_count");
     if (pages == "0" && columns) {  // a new file: this sweep's tables
       exec(db, path, "PRAGMA journal_mode=WAL");
-      exec(db, path, "PRAGMA application_id=" + std::to_string(kStoreApplicationId));
-      exec(db, path, "PRAGMA user_version=1");
-      std::string sql = "BEGIN; CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
+      // One transaction: the file is this sweep's store entirely or not at all.
+      std::string sql = "BEGIN; PRAGMA application_id=" + std::to_string(kStoreApplicationId) +
+                        "; PRAGMA user_version=1; CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
                         " CREATE TABLE runs(pos INTEGER PRIMARY KEY, id TEXT NOT NULL, seed TEXT NOT NULL,"
                         " status TEXT NOT NULL, error TEXT NOT NULL";
       for (const auto& c : value_column_names(*columns)) sql += ", " + ident(c) + " TEXT";
       for (const auto& m : metric_names()) sql += ", " + ident(m);  // no type: doubles kept as stored (-0 too)
-      sql += "); COMMIT;";
+      sql += ");";
       exec(db, path, sql);
       sqlite3_stmt* s = nullptr;
       if (sqlite3_prepare_v2(db, "INSERT INTO meta VALUES('format', 'tractionlab-sweep-store/1'), ('manifest', ?)", -1, &s,
@@ -188,6 +189,7 @@ sqlite3* open_db(const std::string& path, const std::string& manifest, const std
       rc = sqlite3_step(s);
       sqlite3_finalize(s);
       if (rc != SQLITE_DONE) fail(db, path, rc, "cannot write");
+      exec(db, path, "COMMIT");
       return db;
     }
     if (app != std::to_string(kStoreApplicationId))
@@ -213,12 +215,24 @@ struct ShardStore::Impl {
   sqlite3* db = nullptr;
   Stmt done, put;
   std::size_t values = 0;
+  // Rows are committed in batches (a commit is a write of the changed pages to the
+  // WAL): at most kBatch rows or kBatchSeconds old. A crash loses the open batch
+  // (those runs are redone on resume), never a committed row.
+  std::size_t pending = 0;
+  std::chrono::steady_clock::time_point since;
+  static constexpr std::size_t kBatch = 256;
+  static constexpr double kBatchSeconds = 0.5;
 };
 
 ShardStore::ShardStore(std::string path) : path_(std::move(path)), impl_(std::make_unique<Impl>()) {}
 
 ShardStore::~ShardStore() {
   if (!impl_->db) return;
+  try {
+    flush();
+  } catch (const std::exception& e) {
+    std::cerr << "tractionlab sweep: " << e.what() << "\n";
+  }
   impl_->done = Stmt();
   impl_->put = Stmt();
   // A finished store leaves WAL mode (checkpointed, no -wal file): a plain database
@@ -261,8 +275,20 @@ bool ShardStore::done(std::size_t pos) {
   return out;
 }
 
+void ShardStore::flush() {
+  if (!impl_->pending) return;
+  impl_->pending = 0;
+  if (sqlite3_exec(impl_->db, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK)
+    throw io::IoError(path_ + ": cannot commit the results (" + sqlite3_errmsg(impl_->db) + ")");
+}
+
 void ShardStore::put(std::size_t pos, const RunSpec& run, const StoredResult& r) {
   if (!impl_->put.get()) throw std::logic_error("ShardStore::put on a store opened for reading");
+  if (!impl_->pending) {
+    if (sqlite3_exec(impl_->db, "BEGIN", nullptr, nullptr, nullptr) != SQLITE_OK)
+      throw io::IoError(path_ + ": cannot write (" + sqlite3_errmsg(impl_->db) + ")");
+    impl_->since = std::chrono::steady_clock::now();
+  }
   sqlite3_stmt* s = impl_->put.get();
   sqlite3_reset(s);
   sqlite3_clear_bindings(s);
@@ -288,6 +314,10 @@ void ShardStore::put(std::size_t pos, const RunSpec& run, const StoredResult& r)
     const std::string msg = sqlite3_errmsg(impl_->db);
     throw io::IoError(path_ + ": cannot record run " + run.id + " (" + msg + ")");
   }
+  ++impl_->pending;
+  if (impl_->pending >= Impl::kBatch ||
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - impl_->since).count() >= Impl::kBatchSeconds)
+    flush();
 }
 
 // ---- reading every shard database of a sweep

@@ -121,15 +121,25 @@ complete_rows() {  # complete_rows DIR: rows with a result in the store (merge i
 }
 
 # The whole sweep SIGKILLed (the parent frozen first, then its workers, then the
-# parent): the rerun redoes exactly the runs the store lacks.
-"$TL" sweep "$PAPER" --out "$W/killed" "${KAXES[@]}" -j1 --quiet &
-kpid=$!
-wait_csv "$W/killed" 3 0.02
-kill -STOP "$kpid" 2>/dev/null
-pkill -KILL -P "$kpid" 2>/dev/null
-kill -KILL "$kpid" 2>/dev/null
-wait "$kpid" 2>/dev/null
-n_done=$(complete_rows "$W/killed")
+# parent) once a first batch of rows is committed (the log grows past the tables'
+# creation): the rerun redoes exactly the runs the store lacks. A kill that comes
+# before the first commit or after the last tests nothing: repeated (5 tries).
+for try in 1 2 3 4 5; do
+  rm -rf "$W/killed"
+  "$TL" sweep "$PAPER" --out "$W/killed" "${KAXES[@]}" -j1 --quiet &
+  kpid=$!
+  wal="$W/killed/store/shard-0-of-1.sqlite-wal"
+  for _ in $(seq 1000); do [ -s "$wal" ] && break; sleep 0.01; done
+  s0=$(stat -c %s "$wal" 2>/dev/null || echo 0)
+  for _ in $(seq 1000); do [ "$(stat -c %s "$wal" 2>/dev/null || echo 0)" -gt "$s0" ] && break; sleep 0.01; done
+  kill -STOP "$kpid" 2>/dev/null
+  pkill -KILL -P "$kpid" 2>/dev/null
+  kill -KILL "$kpid" 2>/dev/null
+  wait "$kpid" 2>/dev/null
+  n_done=$(complete_rows "$W/killed")
+  [ "$n_done" -ge 1 ] && [ "$n_done" -lt 8 ] && break
+  echo "sweep kill, try $try: $n_done runs in the store at the kill; again"
+done
 if [ "$n_done" -ge 1 ] && [ "$n_done" -lt 8 ]; then
   "$TL" sweep "$PAPER" --out "$W/killed" "${KAXES[@]}" -j2 >"$W/killed.log" 2>&1 || fail "kill: rerun exit $? ($(cat "$W/killed.log"))"
   grep -q "^sweep: $((8 - n_done)) run, $n_done already complete" "$W/killed.log" ||

@@ -57,8 +57,11 @@ class ShardStore {
 
   /// Does the store hold a result of position pos (any status but error)?
   bool done(std::size_t pos);
-  /// Record a run (replacing an earlier error of it), committed before it returns.
+  /// Record a run (replacing an earlier error of it). Rows are committed in batches
+  /// (256 rows or 0.5 s, and by flush() and the destructor): a crash loses at most
+  /// the open batch, whose runs are then redone on resume.
   void put(std::size_t pos, const RunSpec& run, const StoredResult& r);
+  void flush();
   const std::string& path() const { return path_; }
 
   struct Impl;

@@ -1,0 +1,80 @@
+// The physics of a sweep's runs alone, to measure what a sweep adds per run
+// (issue 15 item 4; bench/sweep_overhead.sh subtracts it from the sweep's CPU time).
+// For the first N runs of a Monte Carlo sweep (the same expansion as `sweep`):
+//   load:    load_scenario_text with the run's overrides (what a worker does per run),
+//   physics: Simulation + run + complete_result (what a run is), no output written.
+// Usage: tl_sweep_overhead FILE N SEED KEY=DIST [KEY=DIST...] [--set key=value ...]
+// Prints the CPU time per run of each (ms), one process, one core.
+#include <ctime>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "tractionlab/io/read_file.hpp"
+#include "tractionlab/study/execute_run.hpp"
+#include "tractionlab/study/sweep_spec.hpp"
+
+namespace {
+double cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 5) {
+    std::fprintf(stderr, "usage: tl_sweep_overhead FILE N SEED KEY=DIST... [--set key=value ...]\n");
+    return 2;
+  }
+  tl::sweep::SweepSpec spec;
+  spec.file = argv[1];
+  spec.samples = std::stol(argv[2]);
+  spec.seed = std::stoull(argv[3]);
+  for (int i = 4; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--set" && i + 1 < argc) spec.sets.push_back(tl::parse_override(argv[++i]));
+    else spec.vary.push_back(tl::sweep::parse_vary(a));
+  }
+  const std::string text = tl::io::read_file(spec.file);
+  const tl::sweep::Expansion e(spec);
+  double load = 0.0, physics = 0.0, sink = 0.0;
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    const tl::sweep::RunSpec r = e.at(i);
+    std::vector<tl::Override> ov = spec.sets;
+    for (auto& o : r.overrides()) ov.push_back(o);
+    const double t0 = cpu_s();
+    const tl::Scenario sc = tl::load_scenario_text(text, spec.file, ov);
+    const double t1 = cpu_s();
+    tl::Simulation sim(sc, nullptr);
+    sim.run();
+    const tl::RunResult res = tl::complete_result(sim);
+    const double t2 = cpu_s();
+    load += t1 - t0;
+    physics += t2 - t1;
+    if (auto it = res.metrics.find("stopping_distance_m"); it != res.metrics.end() && it->second) sink += *it->second;
+  }
+  const double n = static_cast<double>(e.size());
+  // The scenario text's YAML parse alone, and a clone of the parsed tree.
+  double parse = 0.0, clone = 0.0;
+  {
+    const double t0 = cpu_s();
+    for (std::size_t i = 0; i < e.size(); ++i) {
+      YAML::Node node = YAML::Load(text);
+      sink += static_cast<double>(node.size());
+    }
+    const double t1 = cpu_s();
+    const YAML::Node root = YAML::Load(text);
+    for (std::size_t i = 0; i < e.size(); ++i) {
+      YAML::Node node = YAML::Clone(root);
+      sink += static_cast<double>(node.size());
+    }
+    parse = t1 - t0;
+    clone = cpu_s() - t1;
+  }
+  std::printf("yaml parse of the text %.4f ms/run, clone of the tree %.4f ms/run\n", 1e3 * parse / n, 1e3 * clone / n);
+  std::printf("runs %zu  load %.4f ms/run  physics %.4f ms/run  (checksum %.6g)\n", e.size(), 1e3 * load / n, 1e3 * physics / n, sink);
+  return 0;
+}
