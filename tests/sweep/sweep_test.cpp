@@ -1,9 +1,12 @@
 // Sweep expansion: grid ranges and lists, distributions with seeds, stable ids,
 // shards, and the messages for bad sweep input.
 #include "tractionlab/study/sweep.hpp"
+#include "tractionlab/sim/metrics.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -346,6 +349,88 @@ TEST(SweepManifest, SameSweepSameBytes) {
   EXPECT_EQ(a, b);
   EXPECT_NE(a, manifest_json(s, "other text", expand(s)));  // the scenario's hash is in it
   EXPECT_NE(a.find("\"id\": \"p0014-on\""), std::string::npos);
+}
+
+
+// Slurm's --array syntax for sweep --plan: lists, ranges with steps, a throttle.
+TEST(SweepPlan, ArraySpecs) {
+  EXPECT_EQ(parse_array_spec("1,3,5"), (std::vector<long>{1, 3, 5}));
+  EXPECT_EQ(parse_array_spec("0-6:2,9%4"), (std::vector<long>{0, 2, 4, 6, 9}));
+  EXPECT_EQ(parse_array_spec("5,1-3,3"), (std::vector<long>{1, 2, 3, 5}));  // sorted, unique
+  EXPECT_NE(error_of([] { parse_array_spec("1,,3"); }).find("'' is not a task id"), std::string::npos);
+  EXPECT_NE(error_of([] { parse_array_spec("5-1"); }).find("runs backwards"), std::string::npos);
+  EXPECT_NE(error_of([] { parse_array_spec("1-5:0"); }).find("step 0"), std::string::npos);
+  EXPECT_NE(error_of([] { parse_array_spec("1-5%0"); }).find("malformed throttle"), std::string::npos);
+  EXPECT_EQ(shard_map_text("1,3,5", {1, 3, 5}),
+            "# tractionlab shard map (sweep --plan): the slice of each task of --array=1,3,5\narray 1,3,5\ncount 3\n1 0/3\n3 1/3\n5 2/3\n");
+}
+
+TEST(SweepStore, ResultsRoundTripThroughThePipeAndTheDatabase) {
+  StoredResult r;
+  r.status = "expectation_failed";
+  r.error = "expectation failed: max_slip = 0.3, bound [null, 0.2]";
+  r.metrics.assign(metric_names().size(), std::nullopt);
+  r.metrics[0] = -0.0;  // the sign of a zero survives (summary.json prints -0)
+  r.metrics[1] = 0.1 + 0.2;
+  const StoredResult d = decode_result(encode_result(r));
+  EXPECT_EQ(d.status, r.status);
+  EXPECT_EQ(d.error, r.error);
+  ASSERT_EQ(d.metrics.size(), r.metrics.size());
+  EXPECT_TRUE(std::signbit(*d.metrics[0]));
+  EXPECT_FALSE(d.metrics[2].has_value());
+
+  const std::string dir = ::testing::TempDir() + "/tl-store-test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "/store");
+  const std::string path = shard_store_path(dir, 0, 1);
+  RunSpec run{"s0001", 42, {{"road.mu", "0.5"}}};
+  {
+    auto st = ShardStore::open_or_create(path, "MANIFEST", {"road.mu"});
+    EXPECT_FALSE(st->done(1));
+    st->put(1, run, StoredResult{"error", "terminated by signal 9 (Killed)", {}});
+    EXPECT_FALSE(st->done(1));  // an error is redone
+    st->put(1, run, r);
+    EXPECT_TRUE(st->done(1));
+  }
+  StoreReader rd({dir}, "MANIFEST");
+  EXPECT_EQ(rd.databases(), 1u);
+  EXPECT_FALSE(rd.get(0, "s0000").has_value());
+  const auto got = rd.get(1, "s0001");
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->status, "expectation_failed");
+  EXPECT_TRUE(std::signbit(*got->metrics[0]));
+  EXPECT_EQ(*got->metrics[1], 0.1 + 0.2);
+  EXPECT_FALSE(got->metrics[2].has_value());
+  rd.rewind();
+  EXPECT_EQ(rd.get(1, "s0009")->status, "error");  // a row of another id
+  // Another sweep's manifest: refused, naming the file.
+  EXPECT_NE(error_of([&] { ShardStore::open_existing(path, "OTHER"); }).find(path + ": the results of another sweep"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { parse_store("csv"); }).find("--store csv: unknown store (expected folders or sqlite)"), std::string::npos);
+}
+
+// Manifest /2 (sqlite): the axes only; read back, its runs are the same expansion.
+TEST(SweepManifest, SqliteManifestHoldsTheAxesAndReadsBackTheRuns) {
+  SweepSpec s = grid_spec();
+  s.samples = 3;
+  s.seed = 9;
+  s.vary.push_back(parse_vary("vehicle.mass=normal(400,20)"));
+  s.compare = true;
+  const Expansion e(s);
+  const std::string text = manifest_json(s, "text", e, StoreKind::Sqlite);
+  EXPECT_EQ(text.find("\"id\""), std::string::npos);  // no run list
+  EXPECT_EQ(manifest_json(s, "text", e, StoreKind::Folders), manifest_json(s, "text", expand(s)));  // /1 as before
+  const std::string dir = ::testing::TempDir() + "/tl-manifest-test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/manifest.json") << text;
+  const Manifest m = read_manifest(dir);
+  EXPECT_EQ(m.store, StoreKind::Sqlite);
+  ASSERT_EQ(m.size(), e.size());
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    EXPECT_EQ(m.run(i).id, e.at(i).id);
+    EXPECT_EQ(m.run(i).values, e.at(i).values);
+    EXPECT_EQ(m.run(i).seed, e.at(i).seed);
+  }
 }
 
 }  // namespace
