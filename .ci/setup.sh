@@ -14,7 +14,7 @@ TL_PACKAGES=(
   googletest libgtest-dev libbenchmark-dev
   gnuplot-nox
   libosmesa6-dev libfreetype-dev libpng-dev fonts-dejavu-core ffmpeg
-  parallel
+  parallel libsqlite3-dev
   slurm-wlm munge
 )
 # Extra packages of one script (a space-separated list, e.g. .ci/sanitize.sh's Clang).

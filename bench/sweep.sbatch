@@ -3,7 +3,9 @@
 # on a shared file system; every task uses the cores Slurm gives it. tractionlab
 # reads SLURM_ARRAY_TASK_ID, _COUNT, _MIN, _MAX and _STEP: any range works
 # (--array=0-15, 3-6, stepped 0-30:2, throttled 0-15%4); a list that is no range
-# (--array=1,3,5) is refused with the fix. Resubmit the same script (same --array)
+# (--array=1,3,5) needs a plan first (tractionlab sweep ... --out DIR --plan 1,3,5
+# writes DIR/shard-map.txt, which each task reads), else it is refused with the fix.
+# For a campaign (10^4 runs and more) add --store sqlite: one database a task. Resubmit the same script (same --array)
 # to resume: complete runs are skipped, a run another task is still writing is left
 # to it. Then, once:
 #   tractionlab merge results/mu-error-sweep      (sweep.csv and plots/)
