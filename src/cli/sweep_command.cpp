@@ -174,7 +174,13 @@ int sweep_main(int argc, char** argv) {
                 << " describes a different sweep (another scenario, axes, --set or --store); use another --out\n";
       return kExitBadInput;
     }
-    if (store_kind == sw::StoreKind::Sqlite && plan.empty()) store = sw::ShardStore::open_existing(store_path, manifest);
+    // An existing database of this shard is opened for good here (checked, and locked
+    // against another process of the same shard); a new one is created only once the runs are checked.
+    std::error_code ec2;
+    if (store_kind == sw::StoreKind::Sqlite && plan.empty() && fs::exists(store_path, ec2)) {
+      if (!fs::is_regular_file(store_path, ec2)) throw sw::SweepError(store_path + ": not a results store (not a regular file)");
+      store = sw::ShardStore::open_or_create(store_path, manifest, sw::columns(spec));
+    }
     // Every run of this shard (with --plan: of the whole sweep) checked by the
     // workers before anything is written: its scenario loads and validates, its output is estimated.
     exec.emplace(spec, text, *expansion, *shard, out, opt);
@@ -189,7 +195,7 @@ int sweep_main(int argc, char** argv) {
   const double check_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_check).count();
   // What this shard's runs will write, before anything is (exit 2 if it cannot fit).
   if (const auto avail = free_bytes(out); plan.empty() && avail && check.bytes > *avail) {
-    std::cerr << prefix << "the " << check.todo << " runs to run of this shard may write up to about " << human_bytes(check.bytes)
+    std::cerr << prefix << "the " << check.todo << " runs of this shard may write up to about " << human_bytes(check.bytes)
               << " into " << out << ", which has " << human_bytes(*avail) << " free; " << (csv ? "leave out --csv, " : "")
               << "shorten sim.duration or split the sweep\n";
     return kExitBadInput;
@@ -210,9 +216,6 @@ int sweep_main(int argc, char** argv) {
     }
     if (store_kind == sw::StoreKind::Sqlite && !store) {
       fs::create_directories(od / "store");
-      store = sw::ShardStore::open_or_create(store_path, manifest, sw::columns(spec));
-    } else if (store) {  // opened for reading: now for writing too
-      store.reset();
       store = sw::ShardStore::open_or_create(store_path, manifest, sw::columns(spec));
     }
   } catch (const sw::StoreBusy& e) {
@@ -262,6 +265,13 @@ int sweep_main(int argc, char** argv) {
               << "rerun when it is done to collect them\n";
 
   // When every run of the manifest has a result here, write the table and figures.
+  // (The SQLite store of a sharded sweep: the other shards' databases may be in
+  // use by their own processes, so the table is left to merge.)
+  if (store_kind == sw::StoreKind::Sqlite && shard->count > 1) {
+    if (!quiet) std::cout << "  shard " << shard->index << "/" << shard->count << " in " << store_path
+                          << "; when every shard is done: tractionlab merge DIR...\n";
+    return rep.failed ? kExitExpectationFailed : kExitOk;
+  }
   try {
     const sw::Manifest m = sw::read_manifest(out);
     sw::RowSource rows(m, {out});

@@ -136,7 +136,7 @@ expect samples-max 2 "^tractionlab sweep: --samples 9223372036854775807: the swe
 expect samples-1e11 2 "^tractionlab sweep: --samples 100000000000: the sweep has 100000000000 runs \(expected at most 1e9" \
   sweep "$PAPER" --samples 100000000000 "${V[@]}" --dry-run
 expect samples-grid 2 "x 2 arms" sweep "$PAPER" --samples 600000000 "${V[@]}" --compare --dry-run
-expect samples-run 2 "manifest.json and sweep.csv list every run, so a sweep that runs has at most 1e7" \
+expect samples-run 2 "the folders store lists every run in manifest.json and writes a folder a run, so it runs at most 1e7 .use --store sqlite" \
   sweep "$PAPER" --samples 20000000 "${V[@]}" --out big-mc
 [ ! -e big-mc ] || fail "samples-run: the refused sweep made its folder"
 # 1e8 samples as a dry run: the first lines come at once, in bounded memory.

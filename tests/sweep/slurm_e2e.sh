@@ -5,7 +5,8 @@
 # every shape (plain 0-3, stepped 0-6:2, offset 3-6, throttled 0-5%2), each merged
 # and compared byte for byte with the single-process sweep; then an array with a
 # task cancelled (its runs missing in the merge, exit 1) and the same array
-# resubmitted (resume: the merge complete and equal).
+# resubmitted (resume: the merge complete and equal); a list array planned with
+# sweep --plan (shard map) into the SQLite store.
 # Exit 77 (CTest SKIP_RETURN_CODE) with the reason where Slurm cannot start: not
 # root, slurm-wlm or munge not installed (apt-get install slurm-wlm munge), or the
 # daemons do not come up.
@@ -143,6 +144,15 @@ else
   check_merge list "$W/list"
   echo "slurm: --array=1,3,5 is reported as the range 1-5:2 and works"
 fi
+
+# A list planned first (sweep --plan writes the shard map), then submitted as that
+# list with the SQLite store: every task takes its slice from the map.
+"$TL" sweep "$PAPER" --out "$W/listplan" "${AXES[@]}" --store sqlite --plan 1,3,5 --quiet || fail "list plan: exit $?"
+id=$(TL="$TL" sbatch --parsable --array=1,3,5 --cpus-per-task=1 --output="$W/log/%A_%a.log" \
+  "$SRC/bench/sweep.sbatch" "$PAPER" --out "$W/listplan" "${AXES[@]}" --store sqlite | cut -d';' -f1) || fail "list plan: sbatch failed"
+wait_job "$id" && check_merge listplan "$W/listplan"
+[ "$(ls "$W"/listplan/store/*.sqlite 2>/dev/null | wc -l)" -eq 3 ] || fail "list plan: expected 3 shard databases"
+echo "slurm: --array=1,3,5 planned (shard map), sqlite store: done"
 
 # Resume: an array with one task cancelled before it starts; the merge misses its
 # runs (exit 1); the same array resubmitted completes them.
