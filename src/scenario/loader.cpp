@@ -224,7 +224,7 @@ YAML::Node parse_one_document(const std::string& text, const std::string& file) 
     root = YAML::Load(text);
     // The same text as the last one found to be one document (a sweep loads its
     // file once a run) is not counted again.
-    static std::string last_single;
+    thread_local std::string last_single;
     if (text != last_single) {
       std::stringstream in(text);
       YAML::Parser parser(in);

@@ -19,4 +19,4 @@ set_tests_properties(sweep/slurm_e2e PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 
 # corrupt and foreign databases refused, per-run output estimate, sweep --plan.
 add_test(NAME sweep/store_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/store_e2e.sh
          $<TARGET_FILE:tractionlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/store-e2e)
-set_tests_properties(sweep/store_e2e PROPERTIES TIMEOUT 180 LABELS sweep)
+set_tests_properties(sweep/store_e2e PROPERTIES TIMEOUT 300 LABELS sweep)

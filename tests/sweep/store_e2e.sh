@@ -111,7 +111,7 @@ wait_csv() {  # dir n period
     sleep "$3"
   done
 }
-KAXES=(--grid road.mu=0.3,0.5,0.7,0.9 --grid controller.model_error=0,0.5 --set sim.duration=60
+KAXES=(--grid road.mu=0.3,0.5,0.7,0.9 --grid controller.model_error=0,0.5 --set sim.duration=3000
        --set driver.brake_torque=0 --set "expect={}" --set sim.output_rate=10 --no-plots --store sqlite --csv)
 "$TL" sweep "$PAPER" --out "$W/kref" "${KAXES[@]}" -j2 --quiet || fail "kill: reference sweep exit $?"
 complete_rows() {  # complete_rows DIR: rows with a result in the store (merge into a scratch folder)
