@@ -14,7 +14,7 @@ TL_PACKAGES=(
   googletest libgtest-dev libbenchmark-dev
   gnuplot-nox
   libosmesa6-dev libfreetype-dev libpng-dev fonts-dejavu-core ffmpeg
-  parallel
+  parallel libsqlite3-dev
   slurm-wlm munge
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
 )

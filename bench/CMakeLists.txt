@@ -32,3 +32,7 @@ target_link_libraries(tl_plugin_bench PRIVATE tl_controllers tl_warnings)
 target_compile_definitions(tl_plugin_bench PRIVATE TL_PI_SLIP_SO="$<TARGET_FILE:pi_slip>")
 add_dependencies(tl_plugin_bench pi_slip)
 add_dependencies(benchmarks tl_plugin_bench)
+# Issue 15 (campaigns): the physics of a sweep's runs alone (bench/sweep_overhead.sh).
+add_executable(tl_sweep_overhead sweep_overhead.cpp)
+target_link_libraries(tl_sweep_overhead PRIVATE tl_core yaml-cpp tl_warnings)
+add_dependencies(benchmarks tl_sweep_overhead)
