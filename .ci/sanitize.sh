@@ -13,7 +13,9 @@ source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 cd "$TL_ROOT"
 TL_ASAN_BUILD="${TL_ASAN_BUILD:-$TL_ROOT/build-asan}"
 
-cmake -S "$TL_ROOT" -B "$TL_ASAN_BUILD" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# Both compilers Clang: a C target (the example and test plugins) built by GCC would link
+# GCC's ASan runtime into a process that has Clang's ("incompatible ASan runtimes").
+cmake -S "$TL_ROOT" -B "$TL_ASAN_BUILD" -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DTL_WERROR=ON -DTL_SANITIZE=ON -DTL_FUZZ=ON -DTL_ENABLE_RENDER=ON ${TL_ASAN_CMAKE_ARGS:-} >/dev/null
 # The sanitizer runtime options (also for the gtest discovery at build time).
 source "$TL_ROOT/.ci/sanitize-env.sh"
