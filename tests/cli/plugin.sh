@@ -162,7 +162,10 @@ on, off = (json.load(open(f))["stopping_distance_m"] for f in sys.argv[1:3])
 assert on < off - 2.0, (on, off)  # 35.4 m against 38.7 m (docs: the closed forms of pi-slip-dry.yaml)
 PY
 qc "$W/crash.yaml" "{type: plugin, library: $LIB/libtp_ok.so, params: {crash_at: 100}}"
-"$TL" sweep "$W/crash.yaml" --out "$W/sweep" --grid "controller.params.crash_at=100,0.1,200" --no-plots -j2 >"$W/sweep.log" 2>&1
+# Under AddressSanitizer its SEGV handler would report the crash and exit 1: let the
+# signal kill the worker as it does in a plain build (handle_segv=0).
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}handle_segv=0" \
+  "$TL" sweep "$W/crash.yaml" --out "$W/sweep" --grid "controller.params.crash_at=100,0.1,200" --no-plots -j2 >"$W/sweep.log" 2>&1
 rc=$?
 [ $rc -eq 1 ] || fail "sweep: exit $rc, expected 1 (one run crashed): $(cat "$W/sweep.log")"
 nerr=$(ls "$W"/sweep/runs/*/error.txt 2>/dev/null | wc -l)
