@@ -105,13 +105,17 @@ else
 fi
 
 # Poll a sweep folder until N time series are complete (the runs' --csv).
-wait_csv() {  # dir n period
-  for _ in $(seq 400); do
+wait_csv() {  # dir n period (at most 12000 periods)
+  for _ in $(seq 12000); do
     [ "$(ls "$1"/runs/*/timeseries.csv 2>/dev/null | wc -l)" -ge "$2" ] && return
     sleep "$3"
   done
 }
-KAXES=(--grid road.mu=0.3,0.5,0.7,0.9 --grid controller.model_error=0,0.5 --set sim.duration=3000
+# Runs long enough to be interrupted: 3000 s of coasting (about 1 s a run in Release);
+# under AddressSanitizer (about 5x slower a step) 600 s, about the same wall time.
+KDUR=3000
+[ -n "${ASAN_OPTIONS:-}" ] && KDUR=600
+KAXES=(--grid road.mu=0.3,0.5,0.7,0.9 --grid controller.model_error=0,0.5 --set sim.duration=$KDUR
        --set driver.brake_torque=0 --set "expect={}" --set sim.output_rate=10 --no-plots --store sqlite --csv)
 "$TL" sweep "$PAPER" --out "$W/kref" "${KAXES[@]}" -j2 --quiet || fail "kill: reference sweep exit $?"
 complete_rows() {  # complete_rows DIR: rows with a result in the store (merge into a scratch folder)
@@ -129,9 +133,10 @@ for try in 1 2 3 4 5; do
   "$TL" sweep "$PAPER" --out "$W/killed" "${KAXES[@]}" -j1 --quiet &
   kpid=$!
   wal="$W/killed/store/shard-0-of-1.sqlite-wal"
-  for _ in $(seq 1000); do [ -s "$wal" ] && break; sleep 0.01; done
+  # (At most 120 s each: a slow machine or a sanitizer build takes longer a run.)
+  for _ in $(seq 12000); do [ -s "$wal" ] && break; sleep 0.01; done
   s0=$(stat -c %s "$wal" 2>/dev/null || echo 0)
-  for _ in $(seq 1000); do [ "$(stat -c %s "$wal" 2>/dev/null || echo 0)" -gt "$s0" ] && break; sleep 0.01; done
+  for _ in $(seq 12000); do [ "$(stat -c %s "$wal" 2>/dev/null || echo 0)" -gt "$s0" ] && break; sleep 0.01; done
   kill -STOP "$kpid" 2>/dev/null
   pkill -KILL -P "$kpid" 2>/dev/null
   kill -KILL "$kpid" 2>/dev/null
