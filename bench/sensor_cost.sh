@@ -48,5 +48,12 @@ per_step "$A: car braking 3 s, full signal chain" 3000 "$A" "$CAR" "${CARSET[@]}
 # The estimator of scenarios/sensors/ (pitch mode, coasting forces, confirmation over a travel).
 SENS2=(--set "sensors={seed: 1, wheel: {teeth: 48, noise: 0.02}, accel: {noise: 0.05, bias: 0.02}, lateral: {noise: 0.05}, yaw_rate: {noise: 0.002}, estimator: {type: fusion, pitch_gradient: 4.8e-3, pitch_frequency: 1.35, pitch_damping: 0.36, coast_rolling: 0.0553, coast_drag: 3.03e-4, confirm_travel: 0.3}}" --set controller.delay=0.002)
 per_step "$A: car braking 3 s, full signal chain, the scenarios' estimator" 3000 "$A" "$CAR" "${CARSET[@]}" "${SENS2[@]}"
+# The least-squares offset over the roll (roll_fit) and the rolling slip: 1.5 s of rolling
+# before the pedal, against the same run without them.
+ROLL=(--set 'driver.brake_pedal=[[0,0],[1.5,0],[1.7,1.0]]')
+SENS3=(--set "sensors={seed: 1, wheel: {teeth: 48, noise: 0.02}, accel: {noise: 0.05, bias: 0.02}, lateral: {noise: 0.05}, yaw_rate: {noise: 0.002}, estimator: {type: fusion, pitch_gradient: 4.8e-3, pitch_frequency: 1.35, pitch_damping: 0.36, coast_rolling: 0.0553, coast_drag: 3.03e-4, confirm_travel: 0.3, roll_fit: 1.0, roll_slip: 7.2e-4}}" --set controller.delay=0.002)
+per_step "$A: car, 1.5 s rolling then braking, ideal" 3000 "$A" "$CAR" "${CARSET[@]}" "${ROLL[@]}"
+per_step "$A: the same, the scenarios' estimator" 3000 "$A" "$CAR" "${CARSET[@]}" "${SENS2[@]}" "${ROLL[@]}"
+per_step "$A: the same with roll_fit 1 s and roll_slip" 3000 "$A" "$CAR" "${CARSET[@]}" "${SENS3[@]}" "${ROLL[@]}"
 per_step "$A: paper scenario, 48-tooth ring + accelerometer + fusion" 4000 "$A" "$PAPER" --set "expect={}" \
   --set "sensors={seed: 1, wheel: {teeth: 48}, accel: {noise: 0.05}}"

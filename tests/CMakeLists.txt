@@ -68,6 +68,11 @@ set_tests_properties(cli/output_folders PROPERTIES TIMEOUT 120)
 add_test(NAME cli/tire_cmd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/tire_cmd.sh
          $<TARGET_FILE:tractionlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-tire-cmd)
 set_tests_properties(cli/tire_cmd PROPERTIES TIMEOUT 120)
+# Issue 12's 3 % v_ref figure over sensors.seed 1..8 on the car stops where it holds
+# (docs/sensors.md, "Robustness to the sensor seed"), and a control run over it.
+add_test(NAME sensors/seed_robustness COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sensors/seed_robustness.sh
+         $<TARGET_FILE:tractionlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sensors-seed-robustness)
+set_tests_properties(sensors/seed_robustness PROPERTIES TIMEOUT 600)
 if(TL_ENABLE_RENDER AND TARGET tractionlab_frames)
   add_test(NAME cli/frames_module COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/frames_module.sh $<TARGET_FILE:tractionlab>
            $<TARGET_FILE:tractionlab_frames> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-frames-module)

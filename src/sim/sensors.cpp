@@ -221,6 +221,26 @@ double SpeedEstimatorState::update(const std::vector<double>& wheels, const std:
   } else {
     a = ax / (1.0 + 9.81 * spec_.pitch_gradient) - b_;
   }
+  // roll_fit: leaving the roll, the offset and the speed come from the least-squares line
+  // y = w - A = v0 - b t through the window (docs/sensors.md), if the window is full.
+  const bool rolling = !braking && !traction;
+  if (spec_.roll_fit > 0.0) {
+    if (!rolling && rolled_) {
+      const long n = fit_n_;
+      if (n >= 2 && static_cast<std::size_t>(n) == fit_y_.size()) {
+        const double nd = static_cast<double>(n), m = 0.5 * (nd - 1.0);
+        const double beta = (fit_sky_ - m * fit_sy_) / (nd * (nd * nd - 1.0) / 12.0);  // m/s a tick
+        // Undo this tick's prediction with the old offset, redo it with the fitted one.
+        const double a_raw = a + b_;
+        b_ = -beta / fit_dt_;
+        a = a_raw - b_;
+        v_ = fit_ref_ + fit_sy_ / nd + beta * m + fit_acc_;  // the line at the last rolling tick
+      }
+      fit_clear();
+    }
+    if (rolling) fit_acc_ += (a + b_) * dt;  // the accelerometer integrated without the offset
+  }
+  rolled_ = rolling;
   v_ += a * dt;
   // Each reading is the wheel's speed `age` ago: brought to now with the estimate's
   // acceleration (a wheel in stable slip decelerates with the car).
@@ -251,6 +271,30 @@ double SpeedEstimatorState::update(const std::vector<double>& wheels, const std:
     // Rolling freely (no brake, no law): the wheels roll with small slip; a second-order
     // observer (corner w0, damping 0.7) corrects v and the accelerometer's offset b both ways.
     anchor_ = -1;
+    // The fastest wheel rolls with the slip of its rolling resistance: v = w / (1 - roll_slip).
+    if (spec_.roll_slip > 0.0) hi /= 1.0 - spec_.roll_slip;
+    if (spec_.roll_fit > 0.0) {
+      const std::size_t size = static_cast<std::size_t>(std::max(2L, std::lround(spec_.roll_fit / dt)));
+      if (fit_y_.size() != size) {
+        fit_y_.assign(size, 0.0);  // once: the control period is fixed
+        fit_clear();
+      }
+      fit_dt_ = dt;
+      if (fit_n_ == 0) fit_ref_ = hi - fit_acc_;
+      const double y = hi - fit_acc_ - fit_ref_;
+      if (static_cast<std::size_t>(fit_n_) == size) {
+        // Drop the oldest (position 0): every other position moves down by one.
+        const double y_old = fit_y_[fit_head_];
+        fit_sky_ -= fit_sy_ - y_old;
+        fit_sy_ -= y_old;
+        --fit_n_;
+      }
+      fit_y_[fit_head_] = y;
+      fit_head_ = fit_head_ + 1 == size ? 0 : fit_head_ + 1;
+      fit_sky_ += static_cast<double>(fit_n_) * y;
+      fit_sy_ += y;
+      ++fit_n_;
+    }
     const double e = hi - v_;
     const double w0 = 2.0 * std::numbers::pi * spec_.bandwidth;
     v_ += std::min(1.0, 1.4 * w0 * dt) * e;
@@ -297,6 +341,15 @@ double SpeedEstimatorState::update(const std::vector<double>& wheels, const std:
   }
   v_ = std::max(0.0, v_);
   return v_;
+}
+
+void SpeedEstimatorState::fit_clear() {
+  fit_head_ = 0;
+  fit_n_ = 0;
+  fit_acc_ = 0.0;
+  fit_ref_ = 0.0;
+  fit_sy_ = 0.0;
+  fit_sky_ = 0.0;
 }
 
 // ---------------------------------------------------------------- chain

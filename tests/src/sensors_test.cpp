@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <vector>
 
 #include "run_capture.hpp"
 #include "tractionlab/sim/simulation.hpp"
@@ -525,6 +526,93 @@ TEST(Ecu, ComputationDelayHoldsEachCommandForItsDelay) {
     const long acting_tick = step - 4 >= 0 ? ((step - 4) / 2) * 2 : -1;
     const double expect = acting_tick >= 0 ? demand[static_cast<std::size_t>(acting_tick)] : 0.0;
     EXPECT_NEAR(sim.command(0).brake_torque, expect, 1e-6) << "step " << step;
+  }
+}
+
+TEST(SpeedEstimator, RollFitTakesTheOffsetAndTheSpeedAtThePedalFromTheLeastSquaresLine) {
+  // Coasting at a = -0.33 m/s^2, the accelerometer off by b = 0.02 m/s^2, the fastest wheel
+  // rolling with the slip s of its rolling resistance, 2 s of rolling and then ABS braking
+  // (the wheel 10 % slow: no information).
+  const double dt = 1e-3, a = -0.33, b = 0.02, s = 7.2e-4, v0 = 27.7;
+  auto run = [&](const EstimatorSpec& spec, double noise, SpeedEstimatorState& est, double& v_pedal,
+                 double& b_fit_independent) {
+    Rng rng(7);
+    const long n_roll = 2000, window = std::lround(spec.roll_fit / dt);
+    std::vector<double> ys;  // y_k = w_k / (1 - s) - A_k, the test's own least squares
+    double acc = 0.0;
+    est.update({(1.0 - s) * v0}, {0.0}, a + b, false, false, false, dt);
+    for (long k = 1; k <= n_roll + 1000; ++k) {
+      const double v = v0 + a * dt * static_cast<double>(k);
+      const double f = a + b + noise * rng.normal();
+      const bool braking = k > n_roll;
+      est.update({braking ? 0.9 * v : (1.0 - s) * v}, {0.0}, f, braking, false, braking, dt);
+      if (!braking) {
+        acc += f * dt;
+        ys.push_back((1.0 - s) * v / (1.0 - s) - acc);
+      }
+      if (k == n_roll + 1) v_pedal = v;
+    }
+    // Two-pass least squares over the last `window` samples of the roll: slope per tick.
+    if (window > 1 && static_cast<std::size_t>(window) <= ys.size()) {
+      const std::size_t n = static_cast<std::size_t>(window), first = ys.size() - n;
+      double mk = 0.0, my = 0.0;
+      for (std::size_t j = 0; j < n; ++j) {
+        mk += static_cast<double>(j) / static_cast<double>(n);
+        my += ys[first + j] / static_cast<double>(n);
+      }
+      double sxy = 0.0, sxx = 0.0;
+      for (std::size_t j = 0; j < n; ++j) {
+        sxy += (static_cast<double>(j) - mk) * (ys[first + j] - my);
+        sxx += (static_cast<double>(j) - mk) * (static_cast<double>(j) - mk);
+      }
+      b_fit_independent = -sxy / sxx / dt;
+    }
+  };
+  EstimatorSpec e;
+  e.roll_fit = 1.5;
+  e.roll_slip = s;
+  {
+    // Exact signals: the line is exact, and so are the offset and the speed after the pedal.
+    SpeedEstimatorState est(e);
+    double v_pedal = 0.0, b_ls = 0.0;
+    run(e, 0.0, est, v_pedal, b_ls);
+    EXPECT_NEAR(est.bias(), b, 1e-9);
+    EXPECT_NEAR(b_ls, b, 1e-9);
+    EXPECT_NEAR(est.value(), v0 + a * 3.0, 1e-8);  // 1 s of ABS: the accelerometer integrated, exactly
+    EXPECT_EQ(est.fit_samples(), 0);               // the window is cleared once braking
+  }
+  {
+    // Without the fit (the 1 Hz loop) and without the slip, 2 s of rolling leave the offset
+    // and the speed visibly off: what the fit is for.
+    EstimatorSpec loop = e;
+    loop.roll_fit = 0.0;
+    loop.roll_slip = 0.0;
+    SpeedEstimatorState est(loop);
+    double v_pedal = 0.0, b_ls = 0.0;
+    run(loop, 0.0, est, v_pedal, b_ls);
+    EXPECT_GT(std::abs(est.value() - (v0 + a * 3.0)), 0.015);  // at least the slip s v = 0.02 m/s
+  }
+  {
+    // Noise of 0.05 m/s^2 rms at 1 kHz: the estimator's running sums give the two-pass line's
+    // slope; its error is the noise's, about 0.05 sqrt(1.2 dt / T) = 1.4e-3 m/s^2 for T = 1.5 s.
+    SpeedEstimatorState est(e);
+    double v_pedal = 0.0, b_ls = 0.0;
+    run(e, 0.05, est, v_pedal, b_ls);
+    EXPECT_NEAR(est.bias(), b_ls, 1e-9);
+    EXPECT_NEAR(est.bias(), b, 5.0 * 1.4e-3);
+  }
+  {
+    // A roll shorter than the window: the loop's offset stands.
+    EstimatorSpec longer = e;
+    longer.roll_fit = 3.0;
+    EstimatorSpec loop = longer;
+    loop.roll_fit = 0.0;
+    SpeedEstimatorState with_fit(longer), without(loop);
+    double v1 = 0.0, v2 = 0.0, b1 = 0.0, b2 = 0.0;
+    run(longer, 0.0, with_fit, v1, b1);
+    run(loop, 0.0, without, v2, b2);
+    EXPECT_EQ(with_fit.bias(), without.bias());
+    EXPECT_EQ(with_fit.value(), without.value());
   }
 }
 

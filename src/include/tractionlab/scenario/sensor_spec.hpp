@@ -80,6 +80,8 @@ struct EstimatorSpec {
   double confirm_travel = 0.0;    ///< fusion: the confirmation lasts at least this travel at the estimated speed, m (0: confirm alone)
   double coast_rolling = 0.0;     ///< fusion: the part of the coasting deceleration that does not pitch the body, constant term, m/s^2
   double coast_drag = 0.0;        ///< fusion: the same, per speed squared (drag at the centre of mass), 1/m
+  double roll_slip = 0.0;   ///< fusion: the tires' slip rolling freely (rolling resistance on the slip stiffness), 1
+  double roll_fit = 0.0;    ///< fusion: window of the least-squares fit of the offset while rolling freely, s (0: the loop's)
 };
 
 template <class V>
@@ -101,6 +103,8 @@ void describe(V& v, EstimatorSpec& e) {
   v.nonneg("confirm_travel", e.confirm_travel, "m", "fusion: a wheel must read above the estimate for at least this travel (confirm_travel / v_ref) as well as for confirm: a released tire's overshoot relaxes over a few relaxation lengths, not a fixed time (0: confirm alone)");
   v.nonneg("coast_rolling", e.coast_rolling, "m/s^2", "fusion: the part of the coasting deceleration that does not pitch the body (the rolling resistance's share r / h, at the axle); the pitch model is driven by a + coast_rolling + coast_drag v_ref^2");
   v.nonneg("coast_drag", e.coast_drag, "1/m", "fusion: the same per speed squared (the drag c_air / m at the centre of mass, the rolling resistance's c2 g r / h)");
+  v.closed("roll_slip", e.roll_slip, 0.0, 0.05, "1", "fusion: the fastest wheel's slip rolling freely (the rolling resistance on the tire's slip stiffness); while rolling the estimate follows w / (1 - roll_slip)");
+  v.nonneg("roll_fit", e.roll_fit, "s", "fusion: the accelerometer's offset and the speed at the pedal from a least-squares line through the last roll_fit seconds of rolling freely (wheels minus the integrated accelerometer), not the loop's running value (0: the loop's)");
 }
 
 struct SensorSpec {

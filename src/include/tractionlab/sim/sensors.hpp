@@ -136,6 +136,8 @@ class SpeedEstimatorState {
   double anchor_ratio() const { return r0_; }
   /// The pitch model's pitch (pitch_frequency > 0), rad, nose down positive.
   double pitch() const { return pitch_; }
+  /// The least-squares fit over the roll (roll_fit > 0): samples in its window now.
+  long fit_samples() const { return fit_n_; }
 
  private:
   EstimatorSpec spec_;
@@ -151,6 +153,16 @@ class SpeedEstimatorState {
   int anchor_ = -1;
   double r0_ = 1.0;
   double pitch_ = 0.0, pitch_rate_ = 0.0;  // the pitch model's state (pitch_frequency > 0), rad, rad/s
+  // roll_fit > 0: y_k = w_k - A_k (the fastest wheel less the accelerometer integrated
+  // without the offset) against the tick, over a sliding window of ticks.
+  void fit_clear();
+  std::vector<double> fit_y_;   // ring of the window's y - y_ref, allocated once
+  std::size_t fit_head_ = 0;
+  long fit_n_ = 0;              // samples in the window
+  double fit_acc_ = 0.0, fit_ref_ = 0.0;  // A (m/s), y_ref (m/s)
+  double fit_sy_ = 0.0, fit_sky_ = 0.0;  // sum of y, of its position (0: the oldest) times y
+  double fit_dt_ = 0.0;         // the control period the window was sized for, s
+  bool rolled_ = false;         // the last tick was rolling freely
 };
 
 /// Specific force a body-fixed accelerometer reads, m/s^2: the body's acceleration

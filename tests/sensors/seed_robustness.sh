@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Issue 12's figure over sensor seeds: the reference-speed estimate within 3 % of the true
+# speed above 5 km/h (`vref_max_error`) in full ABS braking with 48-tooth rings and an
+# accelerometer of 0.05 m/s^2 rms, for sensors.seed = 1..8, on the car stops where it holds
+# for every seed (docs/sensors.md, "Robustness to the sensor seed"; the others are listed
+# there as not met). The noise is the only random source; a seed changes the accelerometer's
+# noise, and with it the offset the estimator learns while rolling.
+#   seed_robustness.sh TRACTIONLAB SOURCE_DIR WORK_DIR
+set -u
+TL=$1
+SRC=$2
+WORK=$3
+rm -rf "$WORK"
+mkdir -p "$WORK"
+fail=0
+metric() {  # summary.json key -> value
+  sed -n "s/.*\"$2\": *\([-0-9.eE+]*\).*/\1/p" "$1" | head -1
+}
+check() {  # label scenario seed bound extra-args...
+  local label=$1 scn=$2 seed=$3 bound=$4
+  shift 4
+  local out="$WORK/$label-$seed"
+  "$TL" run "$SRC/scenarios/sensors/$scn.yaml" --set sensors.seed="$seed" "$@" --set "expect={}" \
+    --no-csv --quiet --out "$out" >/dev/null 2>&1
+  local rc=$?
+  local e
+  e=$(metric "$out/summary.json" vref_max_error)
+  if [ $rc -ne 0 ] || [ -z "$e" ]; then
+    echo "FAIL $label seed $seed: run failed (exit $rc)"
+    fail=1
+    return 2
+  fi
+  if awk -v e="$e" -v b="$bound" 'BEGIN{exit !(e < b)}'; then
+    echo "ok   $label seed $seed: vref_max_error $e < $bound"
+    return 0
+  fi
+  echo "over $label seed $seed: vref_max_error $e >= $bound"
+  return 1
+}
+for scn in car-dry-adaptive-smc car-dry-bang-bang car-dry-rule-based car-wet-adaptive-smc; do
+  for seed in 1 2 3 4 5 6 7 8; do
+    check "$scn" "$scn" "$seed" 0.03 || fail=1
+  done
+done
+# The check can fail: the snow bang_bang stop with seed 2 is over 3 % (5.29 %: the offset
+# learned in the 2 s of rolling is 0.0015 m/s^2 high from the noise, and the pitch gain
+# 4 % low on snow; docs/sensors.md). If it came under, the measurement above measures nothing.
+if check control-snow-bang-bang car-snow-bang-bang 2 0.03; then
+  echo "FAIL: the control run (snow bang_bang, seed 2) is under 3 %: see docs/sensors.md"
+  fail=1
+fi
+exit $fail
