@@ -14,7 +14,7 @@ rm -rf "$WORK"
 mkdir -p "$WORK"
 fail=0
 metric() {  # summary.json key -> value
-  sed -n "s/.*\"$2\": *\([-0-9.eE+]*\).*/\1/p" "$1" | head -1
+  sed -n "s/.*\"$2\": *\([-0-9.eE+]*\).*/\1/p" "$1" 2>/dev/null | head -1
 }
 check() {  # label scenario seed bound extra-args...
   local label=$1 scn=$2 seed=$3 bound=$4
