@@ -3,7 +3,7 @@
 #include "tractionlab/tire/lateral.hpp"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+#include "../src/python_ref.hpp"
 #include <unistd.h>
 
 #include <cmath>
@@ -215,12 +215,8 @@ namespace {
 // published form evaluated independently in Python (tests/tire/p89_reference.py):
 // a shift applied in the wrong place, with the wrong unit or sign, would show.
 TEST(Pacejka89Lateral, AgreesWithThePythonReferenceWithNonZeroShifts) {
-  FILE* probe = popen("python3 --version 2>&1", "r");
-  if (!probe) GTEST_SKIP() << "python3 not found";
+  if (!tl::test::have_python()) GTEST_SKIP() << "python3 not found: the reference check is skipped";
   char buf[512];
-  while (std::fgets(buf, sizeof buf, probe)) {
-  }
-  if (pclose(probe) != 0) GTEST_SKIP() << "python3 not found: the reference check is skipped";
   const std::vector<Pacejka89LateralCoeffs> sets = {
       {1.3, -22.1, 1011.0, 1078.0, 1.82, 0.208, 0.0, -0.354, 0.707, 0.028, 0.0, 14.8, 22.0, 0.0, 0.0, 0.0, 0.0, 0.0},
       {1.5, -40.0, 1600.0, 2600.0, 8.7, 0.014, -0.24, 1.0, -0.03, -0.0013, -0.15, -8.5, -0.29, 17.8, -2.4, 0.004, 0.05, 0.12}};
@@ -253,15 +249,10 @@ TEST(Pacejka89Lateral, AgreesWithThePythonReferenceWithNonZeroShifts) {
         }
     }
   }
-  const std::string cmd = "python3 '" + std::string(TL_SOURCE_DIR) + "/tests/tire/p89_reference.py' '" + csv + "' 2>&1";
-  FILE* pr = popen(cmd.c_str(), "r");
-  ASSERT_NE(pr, nullptr);
-  std::string all;
-  while (std::fgets(buf, sizeof buf, pr)) all += buf;
-  const int st = pclose(pr);
+  const tl::test::PythonRun ref = tl::test::run_python(std::string(TL_SOURCE_DIR) + "/tests/tire/p89_reference.py", csv);
   std::remove(csv.c_str());
-  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << all;
-  EXPECT_NE(all.find("rows=" + std::to_string(rows)), std::string::npos) << all;
+  EXPECT_EQ(ref.status, 0) << ref.output;
+  EXPECT_NE(ref.output.find("rows=" + std::to_string(rows)), std::string::npos) << ref.output;
   // Zero slip angle: the force is the published ply-steer / conicity force D sin(C atan(B S_h)) + S_v
   // at zero camber, not 0 and not mirrored.
   LateralParams p;

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
+#include "../src/python_ref.hpp"
 #include <unistd.h>
 
 #include <cmath>
@@ -144,12 +144,8 @@ TEST(Pacejka89, LoadDependentCoefficients) {
 // traction, F_x forward; tests/tire/p89_reference.py), with shifts, load-dependent E
 // and the asymmetry b13 all non-zero, so a mirrored shift or E would show.
 TEST(Pacejka89, AgreesWithThePythonReferenceInThePublishedConvention) {
-  FILE* probe = popen("python3 --version 2>&1", "r");
-  if (!probe) GTEST_SKIP() << "python3 not found";
+  if (!tl::test::have_python()) GTEST_SKIP() << "python3 not found: the reference check is skipped";
   char buf[512];
-  while (std::fgets(buf, sizeof buf, probe)) {
-  }
-  if (pclose(probe) != 0) GTEST_SKIP() << "python3 not found: the reference check is skipped";
   const std::vector<Pacejka89Coeffs> sets = {
       // The set of tests/tire/combined_test.cpp: S_h = 0.01 Fz + 0.05 %, b13 = 0.15.
       {1.65, 0.0, 1688.0, 0.0, 229.0, 0.0, 0.02, -0.3, 0.4, 0.01, 0.05, 0.0, 0.0, 0.15},
@@ -186,15 +182,10 @@ TEST(Pacejka89, AgreesWithThePythonReferenceInThePublishedConvention) {
       }
     }
   }
-  const std::string cmd = "python3 '" + std::string(TL_SOURCE_DIR) + "/tests/tire/p89_reference.py' '" + csv + "' 2>&1";
-  FILE* pr = popen(cmd.c_str(), "r");
-  ASSERT_NE(pr, nullptr);
-  std::string all;
-  while (std::fgets(buf, sizeof buf, pr)) all += buf;
-  const int st = pclose(pr);
+  const tl::test::PythonRun ref = tl::test::run_python(std::string(TL_SOURCE_DIR) + "/tests/tire/p89_reference.py", csv);
   std::remove(csv.c_str());
-  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << all;
-  EXPECT_NE(all.find("rows=" + std::to_string(rows)), std::string::npos) << all;
+  EXPECT_EQ(ref.status, 0) << ref.output;
+  EXPECT_NE(ref.output.find("rows=" + std::to_string(rows)), std::string::npos) << ref.output;
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "../src/python_ref.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -115,14 +117,7 @@ std::vector<MfInput> operating_points(const TirFile& t, double vx) {
   return pts;
 }
 
-bool have_python() {
-  FILE* p = popen("python3 --version 2>&1", "r");
-  if (!p) return false;
-  char buf[256];
-  while (std::fgets(buf, sizeof buf, p)) {
-  }
-  return pclose(p) == 0;
-}
+using tl::test::have_python;
 
 struct RefResult {
   int status = -1;
@@ -154,15 +149,10 @@ RefResult run_reference(const std::string& name, const std::string& tir_text, co
     }
   }
   RefResult res;
-  const std::string cmd = "python3 '" + kReference + "' '" + tir + "' '" + csv + "' 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return res;
-  std::string all;
-  char buf[1024];
-  while (std::fgets(buf, sizeof buf, p)) all += buf;
-  const int st = pclose(p);
-  res.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  res.line = all;
+  const tl::test::PythonRun ref = tl::test::run_python(kReference, tir, csv);
+  res.status = ref.status;
+  res.line = ref.output;
+  const std::string& all = ref.output;
   const std::size_t at = all.find("max_rel ");
   if (at != std::string::npos) {
     std::sscanf(all.c_str() + at, "max_rel fx=%lf fy=%lf mz=%lf mx=%lf my=%lf", &res.fx, &res.fy, &res.mz, &res.mx,

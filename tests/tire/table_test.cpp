@@ -6,7 +6,7 @@
 #include "tractionlab/tire/table.hpp"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+#include "../src/python_ref.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -222,17 +222,11 @@ TEST(MuTable, MatchesTheIndependentPythonImplementation) {
     write_table(x, y);
   }
   std::fclose(f);
-  const std::string cmd = "python3 '" + std::string(TL_SOURCE_DIR) + "/tests/tire/table_reference.py' '" + csv + "' 2>&1";
-  FILE* pr = popen(cmd.c_str(), "r");
-  ASSERT_NE(pr, nullptr);
-  std::string all;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, pr)) all += buf;
-  const int st = pclose(pr);
+  const tl::test::PythonRun ref = tl::test::run_python(std::string(TL_SOURCE_DIR) + "/tests/tire/table_reference.py", csv);
   std::remove(csv.c_str());
-  std::printf("%s", all.c_str());
-  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << all;
-  EXPECT_NE(all.find("rows=" + std::to_string(rows)), std::string::npos) << all;
+  std::printf("%s", ref.output.c_str());
+  EXPECT_EQ(ref.status, 0) << ref.output;
+  EXPECT_NE(ref.output.find("rows=" + std::to_string(rows)), std::string::npos) << ref.output;
 }
 
 // ---------------------------------------------------------------------------------
