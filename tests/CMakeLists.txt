@@ -21,6 +21,7 @@ add_executable(tl_tests
   src/sensors_test.cpp
   src/mirror_test.cpp
   src/brake_actuator_test.cpp
+  src/standstill_test.cpp
 )
 target_link_libraries(tl_tests PRIVATE tl_core tl_tire tl_controllers GTest::gtest_main tl_warnings)
 target_compile_definitions(tl_tests PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

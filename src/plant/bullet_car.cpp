@@ -29,6 +29,12 @@ void BulletCar::apply_forces(std::span<const WheelActuation> act, double steer, 
   const btVector3 vel_c = chassis_->getLinearVelocity();
   const double r = radius_;
   const double steer_c = std::clamp(steer, -car_.max_steer, car_.max_steer);
+  for (std::size_t b = 0; b < 5; ++b) {
+    const btRigidBody& body = b == 0 ? *chassis_ : *w_[b - 1].body;
+    pose0_[b] = body.getCenterOfMassTransform();
+    lin0_[b] = body.getLinearVelocity();
+    ang0_[b] = body.getAngularVelocity();
+  }
 
   // Suspension travel first: the anti-roll bars need both sides.
   btVector3 hp_world[4];  // the hardpoints in the world
@@ -147,6 +153,29 @@ void BulletCar::apply_forces(std::span<const WheelActuation> act, double steer, 
   s_.air_drag = f_air;
 
   prev_vel_ = chassis_->getLinearVelocity();
+}
+
+void BulletCar::hold_if_at_rest(double dt) {
+  // Every material point's speed within the band: each body's velocity components, and
+  // its angular velocity's at the body's largest radius (the wheel's r; the chassis' its
+  // farthest hardpoint), after the step and in their change over it.
+  const double band = standstill_speed(tp_, dt);
+  double lever_c = 0.0;
+  for (const CarWheel& w : w_) lever_c = std::max(lever_c, static_cast<double>(w.hardpoint.length()));
+  for (std::size_t b = 0; b < 5; ++b) {
+    const btRigidBody& body = b == 0 ? *chassis_ : *w_[b - 1].body;
+    const double lever = b == 0 ? lever_c : radius_;
+    const btVector3 v = body.getLinearVelocity(), om = body.getAngularVelocity();
+    for (int c = 0; c < 3; ++c) {
+      if (!within_standstill(v[c], lin0_[b][c], band) || !within_standstill(lever * om[c], lever * ang0_[b][c], band)) return;
+    }
+  }
+  for (std::size_t b = 0; b < 5; ++b) {
+    btRigidBody& body = b == 0 ? *chassis_ : *w_[b - 1].body;
+    body.setLinearVelocity(btVector3(0, 0, 0));
+    body.setAngularVelocity(btVector3(0, 0, 0));
+    body.setCenterOfMassTransform(pose0_[b]);  // also the interpolation transform and velocities
+  }
 }
 
 void BulletCar::read_state(double dt) {

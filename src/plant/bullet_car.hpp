@@ -61,11 +61,15 @@ class BulletCar final : public Plant {
   void apply_forces(std::span<const WheelActuation> act, double steer, double dt);
   void after_step(double dt) {
     s_.t += dt;
+    hold_if_at_rest(dt);
     read_state(dt);
   }
 
  private:
   void read_state(double dt);
+  /// Standstill (force_element.hpp): every body's speeds within the band, the car is at
+  /// rest where the tick found it (bullet_car.cpp).
+  void hold_if_at_rest(double dt);
   double brake_actuator(CarWheel& w, double command, double dt) const;
 
   const CarSpec& car_;
@@ -77,6 +81,9 @@ class BulletCar final : public Plant {
   std::array<CarWheel, 4> w_;
   PlantState s_;
   btVector3 prev_vel_{0, 0, 0};
+  // The bodies (chassis, wheels 0-3) as the tick found them: the standstill test's "before".
+  std::array<btTransform, 5> pose0_{};
+  std::array<btVector3, 5> lin0_{}, ang0_{};
   double yaw_unwrapped_ = 0.0;
 
   std::unique_ptr<CarWorldContext> own_;  // the world, unless shared

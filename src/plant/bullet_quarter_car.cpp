@@ -74,6 +74,13 @@ void apply_to_wheel(btRigidBody& wheel, const QuarterCarParams& p, const Contact
   wheel.applyTorque(btVector3(0, drive - p.viscous * omega - p.radius * f.f_rr + f.brake, 0));
 }
 
+// Standstill: the body at rest, exactly, at the pose t (the one it had when the tick began).
+void hold_at_rest(btRigidBody& b, const btTransform& t) {
+  b.setLinearVelocity(btVector3(0, 0, 0));
+  b.setAngularVelocity(btVector3(0, 0, 0));
+  b.setCenterOfMassTransform(t);  // also the interpolation transform and velocities
+}
+
 // After a tick of dt: the time, the acceleration over it and the tick's forces.
 void record_tick(PlantState& s, const ContactForces& f, double fz, double mu, double v_before, double dt) {
   s.t += dt;
@@ -204,9 +211,18 @@ void BulletQuarterCar::step(std::span<const WheelActuation> acts, double /*steer
   const double v_before = hub_vel.x();
   wheel_->applyGravity();
   wheel_->integrateVelocities(dt);
-  btTransform next;
-  wheel_->predictIntegratedTransform(dt, next);
-  wheel_->proceedToTransform(next);
+  // Standstill (force_element.hpp): every speed within the band, the body is at rest
+  // and stays where it is; else velocities to the transform.
+  const btVector3 vel = wheel_->getLinearVelocity();
+  const double band = standstill_speed(p_, dt);
+  if (within_standstill(vel.x(), hub_vel.x(), band) && within_standstill(vel.z(), hub_vel.z(), band) &&
+      within_standstill(r * wheel_->getAngularVelocity().y(), r * omega, band)) {
+    hold_at_rest(*wheel_, wheel_->getCenterOfMassTransform());
+  } else {
+    btTransform next;
+    wheel_->predictIntegratedTransform(dt, next);
+    wheel_->proceedToTransform(next);
+  }
   wheel_->clearForces();
 
   read_state();
@@ -345,8 +361,20 @@ void BulletHingeQuarterCar::step(std::span<const WheelActuation> acts, double /*
   chassis_->applyCentralForce(btVector3(-f.f_air, 0, 0));
 
   // 5. Integrate.
-  const double v_before = chassis_->getLinearVelocity().x();
+  const btVector3 chassis_vel = chassis_->getLinearVelocity();
+  const double v_before = chassis_vel.x();
+  const btTransform pose_c = chassis_->getCenterOfMassTransform(), pose_w = wheel_->getCenterOfMassTransform();
   world_.stepSimulation(dt, 0);
+  // Standstill (force_element.hpp): every speed of both bodies within the band, the car is
+  // at rest where the tick found it.
+  const double band = standstill_speed(p_, dt);
+  const btVector3 vc = chassis_->getLinearVelocity(), vw = wheel_->getLinearVelocity();
+  if (within_standstill(vc.x(), chassis_vel.x(), band) && within_standstill(vc.z(), chassis_vel.z(), band) &&
+      within_standstill(vw.x(), hub_vel.x(), band) && within_standstill(vw.z(), hub_vel.z(), band) &&
+      within_standstill(r * wheel_->getAngularVelocity().y(), r * omega, band)) {
+    hold_at_rest(*chassis_, pose_c);
+    hold_at_rest(*wheel_, pose_w);
+  }
 
   read_state();
   record_tick(s_, f, fz, mu, v_before, dt);

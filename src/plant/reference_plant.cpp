@@ -25,10 +25,20 @@ void ReferenceQuarterCar::step(std::span<const WheelActuation> acts, double /*st
   const double fz = p_.mass * p_.gravity;  // one wheel carries M: F_z = M g
   const double mu = road_.mu(s_.t, s_.x);
   const ContactForces f = force_element(p_, ts_, s_.v, s_.wheels[0].omega, fz, mu, act.brake_torque, act.drive_torque, dt);
-  const double a = (f.fx - f.f_rr_vehicle - f.f_air) / p_.mass;                  // eq. (2)
-  s_.v += a * dt;
+  double a = (f.fx - f.f_rr_vehicle - f.f_air) / p_.mass;                        // eq. (2)
+  const double v0 = s_.v, w0 = s_.wheels[0].omega;
+  double v1 = v0 + a * dt;
+  double w1 = w0 + dt * (f.torque_other + f.brake) / p_.inertia;                 // eq. (1)
+  // Standstill (force_element.hpp): both speeds within the band, the car is at rest.
+  const double band = standstill_speed(p_, dt);
+  if (within_standstill(v1, v0, band) && within_standstill(p_.radius * w1, p_.radius * w0, band)) {
+    v1 = 0.0;
+    w1 = 0.0;
+    a = -v0 / dt;
+  }
+  s_.v = v1;
   s_.x += s_.v * dt;
-  s_.wheels[0].omega += dt * (f.torque_other + f.brake) / p_.inertia;      // eq. (1)
+  s_.wheels[0].omega = w1;
   s_.wheels[0].spin_angle += s_.wheels[0].omega * dt;
   s_.t += dt;
   s_.a = a;

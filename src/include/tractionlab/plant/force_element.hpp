@@ -92,6 +92,19 @@ ContactForces force_element(const QuarterCarParams& p, const LateralChannel& lc,
 ContactForces force_element(const QuarterCarParams& p, ContactState& cs, double v, double omega, double fz,
                             double mu, double brake_capacity, double drive_torque, double dt);
 
+/// The standstill band of a plant (docs/model.md, "Standstill"), m/s: v_stop = c1 g dt,
+/// the speed that one step of the full (Coulomb) rolling resistance c1 F_z takes from the
+/// mass that carries F_z. A plant whose every speed ends a step within v_stop of zero and
+/// changed by at most v_stop over it (so the net force on it is within c1 F_z, what the
+/// rolling resistance holds at rest) is at rest: the plant sets its speeds to exactly 0 and
+/// leaves its positions where they were at the start of the step. 0 (no band) if c1 = 0.
+inline double standstill_speed(const QuarterCarParams& p, double dt) { return p.c1 * p.gravity * dt; }
+
+/// One speed's part of the standstill test: the speed after the step (m/s) and before it.
+inline bool within_standstill(double after, double before, double band) {
+  return std::abs(after) <= band && std::abs(after - before) <= band;
+}
+
 /// Coulomb friction brake of capacity `capacity` (N m >= 0) on a wheel of
 /// inertia I (kg m^2) spinning at omega (rad/s) with the other torques
 /// torque_other (N m) over dt (s): the torque that stops the wheel exactly this
