@@ -156,18 +156,44 @@ void BulletCar::apply_forces(std::span<const WheelActuation> act, double steer, 
 }
 
 void BulletCar::hold_if_at_rest(double dt) {
-  // Every material point's speed within the band: each body's velocity components, and
-  // its angular velocity's at the body's largest radius (the wheel's r; the chassis' its
-  // farthest hardpoint), after the step and in their change over it.
+  // Every material point's speed within the band, after the step and in its change over
+  // it: each body's velocity, and its angular velocity at the body's largest radius (the
+  // wheel's r; the chassis' its farthest hardpoint). What the rolling resistance holds
+  // (Coulomb) is the motion along the road: the bodies' velocities in the road plane and
+  // the wheels' spin. The rest (along the road normal, the chassis' rotations, the
+  // wheels' other rotations) has no friction at rest, only springs: it must have died
+  // down to a speed amplitude within the band at the slowest of them, the suspension's
+  // omega_s = sqrt(k / m_corner).
   const double band = standstill_speed(tp_, dt);
-  double lever_c = 0.0;
-  for (const CarWheel& w : w_) lever_c = std::max(lever_c, static_cast<double>(w.hardpoint.length()));
+  double lever_c = 0.0, wn = 1e300;
+  for (const CarWheel& w : w_) {
+    lever_c = std::max(lever_c, static_cast<double>(w.hardpoint.length()));
+    wn = std::min(wn, std::sqrt(w.susp->stiffness * tp_.gravity / std::max(w.static_load, 1e-9)));
+  }
+  const double wn_dt = wn * dt;
+  const btVector3& n = road_shape_->getPlaneNormal();
+  auto split = [&](const btVector3& v, double& normal) {  // v = n normal + in-plane
+    normal = v.dot(n);
+    return v - n * normal;
+  };
   for (std::size_t b = 0; b < 5; ++b) {
     const btRigidBody& body = b == 0 ? *chassis_ : *w_[b - 1].body;
-    const double lever = b == 0 ? lever_c : radius_;
-    const btVector3 v = body.getLinearVelocity(), om = body.getAngularVelocity();
-    for (int c = 0; c < 3; ++c) {
-      if (!within_standstill(v[c], lin0_[b][c], band) || !within_standstill(lever * om[c], lever * ang0_[b][c], band)) return;
+    double vn = 0.0, vn0 = 0.0;
+    const btVector3 vt = split(body.getLinearVelocity(), vn), vt0 = split(lin0_[b], vn0);
+    if (!within_standstill_spring(vn, vn0, band, wn_dt)) return;
+    for (int c = 0; c < 3; ++c)
+      if (!within_standstill(vt[c], vt0[c], band)) return;
+    const btVector3 om = body.getAngularVelocity();
+    if (b == 0) {
+      for (int c = 0; c < 3; ++c)
+        if (!within_standstill_spring(lever_c * om[c], lever_c * ang0_[b][c], band, wn_dt)) return;
+    } else {
+      const btVector3 a = axis(body.getWorldTransform(), 1);  // the axle
+      const double spin = om.dot(a), spin0 = ang0_[b].dot(a);
+      if (!within_standstill(radius_ * spin, radius_ * spin0, band)) return;
+      const btVector3 rest = om - a * spin, rest0 = ang0_[b] - a * spin0;
+      for (int c = 0; c < 3; ++c)
+        if (!within_standstill_spring(radius_ * rest[c], radius_ * rest0[c], band, wn_dt)) return;
     }
   }
   for (std::size_t b = 0; b < 5; ++b) {

@@ -215,7 +215,8 @@ void BulletQuarterCar::step(std::span<const WheelActuation> acts, double /*steer
   // and stays where it is; else velocities to the transform.
   const btVector3 vel = wheel_->getLinearVelocity();
   const double band = standstill_speed(p_, dt);
-  if (within_standstill(vel.x(), hub_vel.x(), band) && within_standstill(vel.z(), hub_vel.z(), band) &&
+  const double wn_dt = std::sqrt(p_.kz / p_.mass) * dt;  // the tire's vertical spring under M
+  if (within_standstill(vel.x(), hub_vel.x(), band) && within_standstill_spring(vel.z(), hub_vel.z(), band, wn_dt) &&
       within_standstill(r * wheel_->getAngularVelocity().y(), r * omega, band)) {
     hold_at_rest(*wheel_, wheel_->getCenterOfMassTransform());
   } else {
@@ -369,8 +370,9 @@ void BulletHingeQuarterCar::step(std::span<const WheelActuation> acts, double /*
   // at rest where the tick found it.
   const double band = standstill_speed(p_, dt);
   const btVector3 vc = chassis_->getLinearVelocity(), vw = wheel_->getLinearVelocity();
-  if (within_standstill(vc.x(), chassis_vel.x(), band) && within_standstill(vc.z(), chassis_vel.z(), band) &&
-      within_standstill(vw.x(), hub_vel.x(), band) && within_standstill(vw.z(), hub_vel.z(), band) &&
+  const double wn_dt = std::sqrt(p_.kz / p_.mass) * dt;  // the tire's vertical spring under M
+  if (within_standstill(vc.x(), chassis_vel.x(), band) && within_standstill_spring(vc.z(), chassis_vel.z(), band, wn_dt) &&
+      within_standstill(vw.x(), hub_vel.x(), band) && within_standstill_spring(vw.z(), hub_vel.z(), band, wn_dt) &&
       within_standstill(r * wheel_->getAngularVelocity().y(), r * omega, band)) {
     hold_at_rest(*chassis_, pose_c);
     hold_at_rest(*wheel_, pose_w);

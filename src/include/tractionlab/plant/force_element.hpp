@@ -101,8 +101,17 @@ ContactForces force_element(const QuarterCarParams& p, ContactState& cs, double 
 inline double standstill_speed(const QuarterCarParams& p, double dt) { return p.c1 * p.gravity * dt; }
 
 /// One speed's part of the standstill test: the speed after the step (m/s) and before it.
+/// For a speed the rolling resistance holds (the rolling direction: Coulomb friction at rest).
 inline bool within_standstill(double after, double before, double band) {
   return std::abs(after) <= band && std::abs(after - before) <= band;
+}
+
+/// The same for a mode with no friction at rest, a damped spring of natural frequency
+/// omega_n (the suspension, the tire's vertical spring): at rest only once its speed
+/// amplitude sqrt(v^2 + (a / omega_n)^2) is within sqrt(2) band, so that a turning point of
+/// a rock is not taken for rest: |v| <= band and |dv| <= omega_n dt band.
+inline bool within_standstill_spring(double after, double before, double band, double omega_n_dt) {
+  return std::abs(after) <= band && std::abs(after - before) <= omega_n_dt * band;
 }
 
 /// Coulomb friction brake of capacity `capacity` (N m >= 0) on a wheel of
