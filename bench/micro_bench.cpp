@@ -18,10 +18,10 @@
 
 namespace {
 
-tl::Scenario paper(const std::vector<std::string>& sets = {}) {
+tl::Scenario paper(const std::vector<std::string>& sets = {}, const char* file = "paper/elhadri-braking.yaml") {
   std::vector<tl::Override> ov;
   for (const auto& s : sets) ov.push_back(tl::parse_override(s));
-  return tl::load_scenario(std::string(TL_SOURCE_DIR) + "/scenarios/paper/elhadri-braking.yaml", ov);
+  return tl::load_scenario(std::string(TL_SOURCE_DIR) + "/scenarios/" + file, ov);
 }
 
 // Slip values swept so that the branch predictor and the sin/atan paths see a realistic mix.
@@ -165,6 +165,24 @@ void BM_PaperRun(benchmark::State& st) {
   st.counters["x_real_time"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PaperRun)->Arg(0)->Arg(1000)->Arg(100)->ArgNames({"rate_hz"});
+
+// The same manoeuvre with the MF 6.1 tire (issue 11: at least 3000x real time with CSV at
+// 100 Hz); the .tir file is read once, outside the loop, as the scenario is.
+void BM_PaperRunTir(benchmark::State& st) {
+  const long rate = st.range(0);
+  const char* file = "paper/elhadri-braking-tir.yaml";
+  const tl::Scenario sc = rate > 0 ? paper({"sim.output_rate=" + std::to_string(rate)}, file) : paper({}, file);
+  std::ofstream csv("/dev/null", std::ios::binary);
+  double simulated = 0.0;
+  for (auto _ : st) {
+    tl::Simulation sim(sc, rate > 0 ? &csv : nullptr);
+    sim.run();
+    simulated += sim.t();
+    benchmark::DoNotOptimize(sim.t());
+  }
+  st.counters["x_real_time"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PaperRunTir)->Arg(0)->Arg(100)->ArgNames({"rate_hz"});
 
 // What a run pays before its first tick once the scenario is parsed: the
 // simulation (a copy of the scenario, the plant, driver, controllers, metrics).

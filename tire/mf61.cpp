@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -21,6 +23,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }  // sign(), 0 at 0
 double sgn1(double x) { return x < 0.0 ? -1.0 : 1.0; }                  // sign() with sign(0) = 1 (the guards)
 double sq(double x) { return x * x; }
+// tan and sin, without the call at +-0 (Annex F: tan(+-0) and sin(+-0) are +-0, as returned
+// here): the quarter car's slip angle and camber are 0.
+double tan0(double x) { return x == 0.0 ? x : std::tan(x); }
+double sin0(double x) { return x == 0.0 ? x : std::sin(x); }
 
 bool is_mf5(MfVersion v) { return v == MfVersion::MF52 || v == MfVersion::PAC2002; }
 
@@ -56,7 +62,7 @@ Point prepare(const TirFile& t, const MfInput& in, const MfOptions& o, double lm
       s.red = 1.0 - 0.5 * (1.0 + std::cos(kPi * (in.vx / p.VXLOW)));
       s.kappa *= std::abs(in.vx / p.VXLOW);
     }
-    const double speed_sum = std::abs(in.vx) + std::abs(std::tan(in.alpha) * in.vx);
+    const double speed_sum = std::abs(in.vx) + std::abs(tan0(in.alpha) * in.vx);
     if (speed_sum < p.VXLOW) s.alpha *= speed_sum / p.VXLOW;
   }
   if (o.clamp_inputs) {
@@ -70,7 +76,7 @@ Point prepare(const TirFile& t, const MfInput& in, const MfOptions& o, double lm
 
   const double avx = std::abs(s.vx);
   const double vsx = -s.kappa * avx;             // 4.E5
-  const double vsy = std::tan(s.alpha) * avx;    // 2.12 (ISO: no minus sign)
+  const double vsy = tan0(s.alpha) * avx;    // 2.12 (ISO: no minus sign)
   if (with_mz) {
     const double vc = std::sqrt(sq(s.vx) + sq(vsy));
     const double vc_prime = vc + kEps * sgn1(vc);  // 4.E6a
@@ -80,8 +86,8 @@ Point prepare(const TirFile& t, const MfInput& in, const MfOptions& o, double lm
   s.fz0p = p.LFZO * p.FNOMIN;                                         // 4.E1
   s.dfz = (s.fz - s.fz0p) / s.fz0p;                                   // 4.E2a
   s.dpi = p.NOMPRES > 0.0 ? (s.p - p.NOMPRES) / p.NOMPRES : 0.0;      // 4.E2b
-  s.astar = o.use_alpha_star ? std::tan(s.alpha) * sgn(s.vx) : s.alpha;  // 4.E3
-  s.gstar = o.use_alpha_star ? std::sin(s.gamma) : s.gamma;              // 4.E4
+  s.astar = o.use_alpha_star ? tan0(s.alpha) * sgn(s.vx) : s.alpha;  // 4.E3
+  s.gstar = o.use_alpha_star ? sin0(s.gamma) : s.gamma;              // 4.E4
   s.flip_fy = o.use_alpha_star && s.vx < 0.0;
   const double decay =
       (p.LMUV != 0.0 && p.LONGVL > 0.0) ? 1.0 + p.LMUV * std::sqrt(sq(vsx) + sq(vsy)) / p.LONGVL : 1.0;  // V_s: 4.E7
@@ -180,7 +186,44 @@ struct FxResult {
   double mux = 0, kxk = 0, fx = 0;
 };
 
-FxResult longitudinal(const MfParams& p, bool mf5, bool lim, const Point& s, MfTerms& T) {
+// Whether G_xa (4.E51) is exactly 1.0 without evaluating it. At alpha* = 0 (the quarter
+// car; alpha* = +-0) b = B_xa (alpha* + S_Hxa) equals b0 = B_xa S_Hxa (signed zeros compare
+// equal) unless both are NaN, so 4.E51 is G_xa0 / G_xa0, which is exactly 1.0 in IEEE
+// arithmetic for a finite non-zero G_xa0. G_xa0 = cos(C_xa atan(t)) is never exactly 0
+// (no double is an odd multiple of pi/2) and never infinite; it is NaN only if C_xa is
+// not finite or t = b0 - E_xa (b0 - atan b0) is NaN, and t is not NaN where b0 and E_xa
+// are finite (an overflow of E_xa (b0 - atan b0) gives -+inf, not NaN). b0 is finite where
+// RBX2 kappa is not NaN (cos(atan(.)) is then in [0, 1]) and the bound
+// |B_xa S_Hxa| <= (|RBX1 + RBX3 gamma*^2| |LXAL|) |S_Hxa| (rounding is monotone) is finite.
+// Anywhere else the full expression runs, NaN included: the result is the same double.
+bool gxa_is_one(const MfParams& p, const Point& s, double bxa_load, double cxa, double exa, double shxa) {
+  return s.astar == 0.0 && !std::isnan(p.RBX2 * s.kappa) && std::isfinite(cxa) && std::isfinite(exa) &&
+         std::isfinite(std::abs(bxa_load) * std::abs(p.LXAL) * std::abs(shxa));
+}
+
+// The terms longitudinal() writes: MfTerms for evaluate(), this for the quarter car's
+// evaluate_longitudinal() (without zeroing the other 27 terms each call).
+struct LonTerms {
+  double fx0 = 0, cx = 0, dx = 0, bx = 0, ex = 0, shx = 0, svx = 0, gxa = 1;
+};
+
+// exp(x), remembering the last argument and result of this thread: exp(PKX3 dfz) sees
+// the same F_z for many steps (a quarter car on its tire spring: two values of F_z in
+// 4000 steps of the paper's manoeuvre). exp is a pure function: the same double.
+double exp_memo(double x) {
+  thread_local std::uint64_t last_bits = 0;  // the bits of +0.0
+  thread_local double last = 1.0;            // exp(+0) = 1 exactly
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  if (bits != last_bits) {
+    last = std::exp(x);
+    last_bits = bits;
+  }
+  return last;
+}
+
+template <class Terms>
+FxResult longitudinal(const MfParams& p, bool mf5, bool lim, const Point& s, Terms& T) {
   const double fz = s.fz, dfz = s.dfz, dpi = s.dpi;
   // Pure longitudinal force, 4.E9-4.E18 (camber: gamma, not gamma*, as MFeval).
   const double gx = mf5 ? s.gamma * p.LGAX : s.gamma;
@@ -190,7 +233,7 @@ FxResult longitudinal(const MfParams& p, bool mf5, bool lim, const Point& s, MfT
   if (fz == 0.0) mux = 0.0;
   T.dx = mux * fz;  // 4.E12
   const double kxk =
-      fz * (p.PKX1 + p.PKX2 * dfz) * std::exp(p.PKX3 * dfz) * (1.0 + p.PPX1 * dpi + p.PPX2 * sq(dpi)) * p.LKX;  // 4.E15
+      fz * (p.PKX1 + p.PKX2 * dfz) * exp_memo(p.PKX3 * dfz) * (1.0 + p.PPX1 * dpi + p.PPX2 * sq(dpi)) * p.LKX;  // 4.E15
   T.bx = kxk / (T.cx * T.dx + kEps * sgn1(T.dx));  // 4.E16
   T.shx = (p.PHX1 + p.PHX2 * dfz) * p.LHX;          // 4.E17
   T.svx = fz * (p.PVX1 + p.PVX2 * dfz) * p.LVX * s.lmux_prime;  // 4.E18
@@ -210,13 +253,18 @@ FxResult longitudinal(const MfParams& p, bool mf5, bool lim, const Point& s, MfT
   double exa = p.REX1 + p.REX2 * dfz;  // 4.E56
   if (lim && exa > 1.0) exa = 1.0;
   const double shxa = p.RHX1;                                                                          // 4.E57
-  const double bxa = (p.RBX1 + p.RBX3 * sq(s.gstar)) * std::cos(std::atan(p.RBX2 * s.kappa)) * p.LXAL;  // 4.E54
-  const double as = s.astar + shxa;                                                                    // 4.E53
-  const double b0 = bxa * shxa, b = bxa * as;
-  const double gxa0 = std::cos(cxa * std::atan(b0 - exa * (b0 - std::atan(b0))));  // 4.E52
-  // 4.E51; at alpha* = 0 (the quarter car) b is b0 and the numerator is G_xa0 itself.
-  T.gxa = (b == b0 ? gxa0 : std::cos(cxa * std::atan(b - exa * (b - std::atan(b))))) / gxa0;
-  const double fx = T.gxa * T.fx0;                                                            // 4.E50
+  const double bxa_load = p.RBX1 + p.RBX3 * sq(s.gstar);
+  if (gxa_is_one(p, s, bxa_load, cxa, exa, shxa)) {
+    T.gxa = 1.0;  // G_xa0 / G_xa0 (see gxa_is_one)
+  } else {
+    const double bxa = bxa_load * std::cos(std::atan(p.RBX2 * s.kappa)) * p.LXAL;  // 4.E54
+    const double as = s.astar + shxa;                                              // 4.E53
+    const double b0 = bxa * shxa, b = bxa * as;
+    const double gxa0 = std::cos(cxa * std::atan(b0 - exa * (b0 - std::atan(b0))));  // 4.E52
+    // 4.E51; at alpha* = 0 b is b0 and the numerator is G_xa0 itself.
+    T.gxa = (b == b0 ? gxa0 : std::cos(cxa * std::atan(b - exa * (b - std::atan(b))))) / gxa0;
+  }
+  const double fx = T.gxa * T.fx0;  // 4.E50
 
   return {mux, kxk, fx};
 }
@@ -522,7 +570,7 @@ MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, con
   const Point sf = o.friction == RoadFriction::SimilarityPacejka ? prepare(tire, stretched, o, 1.0, false)
                    : o.friction == RoadFriction::ScalingFactors ? prepare(tire, in, o, lmu, false)
                                                                 : prepare(tire, in, o, 1.0, false);
-  MfTerms T;
+  LonTerms T;
   const FxResult lon = longitudinal(tire.p, is_mf5(tire.version), o.limit_curvature, sf, T);
   out.fx = scale * lon.fx;
   out.mux = scale * lon.mux;

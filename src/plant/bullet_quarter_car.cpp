@@ -6,9 +6,9 @@
 // wheel move together in x and z) and its spin inertia J about +y. The chassis
 // pose follows from it (hub_offset above the hub, no pitch). Nothing needs a
 // joint solve: each tick the body's own integrator runs (btRigidBody::
-// integrateVelocities, predictIntegratedTransform, proceedToTransform: what
-// btSimpleDynamicsWorld does for a body without contacts), semi-implicit Euler
-// as before. The brake and drive torques act on the wheel; their reactions on
+// integrateVelocities, the position step of predictIntegratedTransform: what
+// btSimpleDynamicsWorld does for a body without contacts, less the unread
+// orientation), semi-implicit Euler. The brake and drive torques act on the wheel; their reactions on
 // the chassis are carried by the no-pitch condition, as in the hinge model.
 //
 // `bullet_hinge` (the cross-check): a chassis body and a wheel rigid body joined
@@ -200,13 +200,17 @@ void BulletQuarterCar::step(std::span<const WheelActuation> acts, double /*steer
   // 4. Apply; the drag too (the body carries the chassis).
   apply_to_wheel(*wheel_, p_, f, normal, fz, -f.f_air, act.drive_torque, omega);
 
-  // 5. Integrate: forces to velocities, velocities to the transform.
+  // 5. Integrate: forces to velocities, velocities to the position: the origin step of
+  // predictIntegratedTransform (btTransformUtil::integrateTransform, the same doubles).
+  // The orientation is not integrated: nothing reads it (the spin angle is summed in the
+  // state), and the inverse inertia it would rotate meets torques about y alone, whose
+  // row (0, 1/J, 0) a rotation about y leaves as it is (docs/benchmarks.md, issue 11).
   const double v_before = hub_vel.x();
   wheel_->applyGravity();
   wheel_->integrateVelocities(dt);
-  btTransform next;
-  wheel_->predictIntegratedTransform(dt, next);
-  wheel_->proceedToTransform(next);
+  btTransform next = wheel_->getWorldTransform();
+  next.setOrigin(next.getOrigin() + wheel_->getLinearVelocity() * dt);
+  wheel_->setWorldTransform(next);
   wheel_->clearForces();
 
   read_state();
