@@ -578,3 +578,36 @@ TEST(Mf61Longitudinal, IsEvaluatesLongitudinalOutputBitForBit) {
                 }
   EXPECT_EQ(n, 2 * 3 * 5 * 2 * 5 * 7 * 3 * 4);
 }
+
+// evaluate()'s G_xa at alpha* = 0 is 1.0 without 4.E51-4.E54 being evaluated (tire/mf61.cpp,
+// gxa_is_one). Written out here as the book has them, they give exactly 1.0 there (G_xa0 /
+// G_xa0), so the shortcut is the same double, and F_x = G_xa F_x0 is F_x0 to the bit.
+TEST(Mf61Longitudinal, CombinedFactorAtZeroSlipAngleIsExactlyOne) {
+  const TirFile& t = sample();
+  const tl::tire::MfParams& p = t.p;
+  auto bits = [](double x) {
+    std::uint64_t u = 0;
+    std::memcpy(&u, &x, sizeof u);
+    return u;
+  };
+  int n = 0;
+  for (double fz : {300.0, 4000.0, 6749.280000000001, 9000.0, 17000.0})
+    for (double kappa : {-1.0, -0.3, -0.05, -1e-9, 0.0, 1e-9, 0.02, 0.15, 1.0})
+      for (double gamma : {0.0, 0.05, -0.1})
+        for (double pressure : {0.0, 2.2e5, 3.1e5}) {
+          const MfOutput out = evaluate(t, at(fz, kappa, 0.0, gamma, 16.6, pressure), no_limits());
+          const double gs = out.terms.gamma_star, dfz = out.terms.dfz;
+          const double bxa = (p.RBX1 + p.RBX3 * gs * gs) * std::cos(std::atan(p.RBX2 * out.terms.kappa)) * p.LXAL;
+          const double exa = p.REX1 + p.REX2 * dfz, shxa = p.RHX1;
+          const double b = bxa * (out.terms.alpha_star + shxa), b0 = bxa * shxa;
+          const double gxa0 = std::cos(p.RCX1 * std::atan(b0 - exa * (b0 - std::atan(b0))));
+          const double gxa = std::cos(p.RCX1 * std::atan(b - exa * (b - std::atan(b)))) / gxa0;
+          ASSERT_EQ(bits(gxa), bits(1.0)) << fz << " " << kappa << " " << gamma;
+          ASSERT_EQ(bits(out.terms.gxa), bits(1.0));
+          ASSERT_EQ(bits(out.fx), bits(out.terms.fx0));
+          ++n;
+        }
+  EXPECT_EQ(n, 5 * 9 * 3 * 3);
+  // Away from alpha* = 0 the factor is evaluated (and below 1 at this slip).
+  EXPECT_LT(evaluate(t, at(4000.0, 0.1, 0.05, 0.0), no_limits()).terms.gxa, 1.0);
+}
