@@ -117,9 +117,7 @@ if(BUILD_TESTING)
       "hydraulic/sensors-car-wet-bang-bang=lock_time_active_s"
       "hydraulic/sensors-car-dry-bang-bang=lock_time_active_s"
       "hydraulic/sensors-car-split-mu-bang-bang=lock_time_active_s"
-      "hydraulic/sensors-car-mu-jump-bang-bang=lock_time_active_s"
-      # issue 12: beyond the locked-wheel stop with real sensing + the modulator
-      "hydraulic/sensors-car-wet-adaptive-smc=stopping_distance_m")
+      "hydraulic/sensors-car-mu-jump-bang-bang=lock_time_active_s")
   foreach(scn IN LISTS TL_SCENARIOS)
     file(RELATIVE_PATH rel "${CMAKE_CURRENT_SOURCE_DIR}/scenarios" "${scn}")
     string(REGEX REPLACE "\\.yaml$" "" name "${rel}")

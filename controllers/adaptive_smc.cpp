@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace tl::ctrl {
@@ -48,7 +49,9 @@ SmcTerms AdaptiveSmc::terms(const WheelMeasurement& m, Phase phase, double s_d) 
   const double fz = h.mass * g;            // F_z_hat = M_hat g
   const double s = vstar > 0.0 ? (v - vw) / vstar : 0.0;  // eq. (6), measured
   // F_x0 per unit friction, forward positive (eq. 10 with the sign of -s).
-  const double fx0 = -tire::nominal_force(h.tire, s, fz) / h.tire.mu0;
+  // With regressor_slip_min (braking only) the tire is read at max(s, regressor_slip_min).
+  const double s_tire = phase == Phase::Braking && p_.regressor_slip_min ? std::max(s, *p_.regressor_slip_min) : s;
+  const double fx0 = -tire::nominal_force(h.tire, s_tire, fz) / h.tire.mu0;
   const double r2_over_i = h.wheel_radius * h.wheel_radius / h.wheel_inertia;
   const double r_over_i = h.wheel_radius / h.wheel_inertia;
   const double torque_hat = (m.drive_demand - m.brake_demand) * (1.0 + p_.model_error);  // T_b_hat, signed
@@ -118,15 +121,28 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
       phase = Phase::Traction;
     }
   }
-  if (phase != st_.last_phase) st_.u_filtered = 0.0;  // a law starts from the driver's torque
+  if (phase != st_.last_phase) {  // a law starts from the driver's torque
+    st_.u_filtered = 0.0;
+    st_.d_hat = 0.0;  // the lumped error of one phase's model is not the other's
+  }
   st_.last_phase = phase;
   if (phase == Phase::Inactive) return out;
 
   const double s_d = phase == Phase::Braking ? *p_.slip_ref_braking : *p_.slip_ref_traction;
   const SmcTerms t = terms(m, phase, s_d);
   const double K = p_.K ? *p_.K : t.K20;
-  const double sw = p_.smoothing == Smoothing::LowPass ? sign(t.x) : std::clamp(t.x / p_.boundary_layer, -1.0, 1.0);
-  const double u = (t.pi_hat + st_.mu_hat * t.phi_hat + K * sw) / t.b_hat;  // eq. (19)
+  // The layer: fixed, or widened by the sensor ring's edge period travel / v*, which adds to
+  // the loop's delay tau: K tau / width stays at the delay margin pi / 2 of the first-order
+  // loop inside the layer when width grows by (2 K / pi) travel / v* (docs/controller.md).
+  // (At v* = 0, possible only with min_speed 0, the edges stop: an infinite layer, sw = 0.)
+  const double width =
+      !p_.boundary_layer_travel ? p_.boundary_layer
+      : vstar > 0.0             ? p_.boundary_layer + 2.0 * K / std::numbers::pi * *p_.boundary_layer_travel / vstar
+                                : std::numeric_limits<double>::infinity();
+  const double sw = p_.smoothing == Smoothing::LowPass ? sign(t.x) : std::clamp(t.x / width, -1.0, 1.0);
+  // eq. (19); with lambda_d, plus the lumped disturbance estimate d_hat (0 otherwise).
+  const double u = p_.lambda_d ? (t.pi_hat + st_.mu_hat * t.phi_hat + st_.d_hat + K * sw) / t.b_hat
+                               : (t.pi_hat + st_.mu_hat * t.phi_hat + K * sw) / t.b_hat;
 
   // Adaptation d mu_hat/dt = phi_hat x / lambda, with projection on [mu_min, mu_max].
   st_.mu_hat = std::clamp(st_.mu_hat + dt * t.phi_hat * t.x / p_.lambda, p_.mu_min, p_.mu_max);
@@ -141,6 +157,19 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
     st_.u_filtered = u;
   }
   const double uf = st_.u_filtered;
+
+  if (p_.lambda_d) {
+    // d d_hat/dt = x / lambda_d (V = x^2/2 + (lambda/2) mu~^2 + (lambda_d/2) d~^2), projected on
+    // the model's own bound |pi - pi_hat| <= Pi. Conditional integration: no update while the
+    // command is held at a limit in the direction x pushes it (x > 0 raises u: braking, the
+    // brake already at 0; traction, the drive at the driver's demand; x < 0 lowers u: braking,
+    // the brake at or above the driver's demand, which the modulator's source cannot exceed;
+    // traction, the brake at T_max), so d_hat cannot wind up while the actuator cannot follow.
+    const bool braking = phase == Phase::Braking;
+    const bool held_low = t.x > 0.0 && (braking ? m.brake_demand - uf <= 0.0 : uf >= std::max(m.drive_demand, 0.0));
+    const bool held_high = t.x < 0.0 && (braking ? uf <= 0.0 : -uf >= p_.max_brake_torque);
+    if (!held_low && !held_high) st_.d_hat = std::clamp(st_.d_hat + dt * t.x / *p_.lambda_d, -t.Pi, t.Pi);
+  }
 
   out.phase = phase;
   out.slip_ref = s_d;

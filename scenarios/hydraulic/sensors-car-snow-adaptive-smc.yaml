@@ -19,7 +19,19 @@ driver:
 # The paper's low-pass relay swings the request by 2 K I / r = 1400 N m, which the orifices
 # (about 30 000 N m/s) need 50 ms for: a 14 Hz limit cycle (+11 % dry, +16 % wet against
 # torque actuation).
-controller: {type: adaptive_smc, smoothing: boundary_layer, boundary_layer: 0.5, slip_ref: 0.12, min_speed: 2.0}   # ABS hands back to the driver below 2 m/s
+# lambda_d and boundary_layer_travel (docs/controller.md, "Through a real signal chain"; issue 12):
+# - boundary_layer_travel = 2 pi r / teeth = 2 pi 0.31 m / 48 = 0.0406 m: the ring's edge period
+#   0.0406 m / v* (1.6 ms at 25 m/s, 20 ms at 2 m/s) adds to the loop's 3.5-4 ms, so the layer
+#   grows by (2 K / pi) 0.0406 / v* = 5.2 m/s / v* to keep K tau / phi at the margin pi/2.
+# - lambda_d = 3e-3 s^2, the lumped disturbance d_hat: the paper's model over-estimates the
+#   driver's torque by 25 % (625 N m on a front wheel at full pedal), more than the sliding term
+#   K I / r = 710 N m leaves over once the sensed slip falls to 0, where phi_hat (hence mu_hat
+#   phi_hat) vanishes: without d_hat the law then asks for ~50 N m and the wheel rolls free for
+#   seconds (wet: 111.8 m). Outside the layer d_hat adds (I / r) |x| / lambda_d = 280-3900 N m/s
+#   of brake (|x| = s_d v* = 0.24-3.3 m/s); inside it the PI loop s^2 + (K / phi) s + 1 / lambda_d
+#   has its slow root near (1 / lambda_d) / (K / phi): 0.8 1/s at 27.8 m/s (K / phi = 400 1/s),
+#   5.7 1/s at 2 m/s (K / phi = 65 1/s), a decade below the layer's own rate: it leaves the margin.
+controller: {type: adaptive_smc, smoothing: boundary_layer, boundary_layer: 0.5, boundary_layer_travel: 0.0406, lambda_d: 3.0e-3, slip_ref: 0.12, min_speed: 2.0}   # ABS hands back to the driver below 2 m/s
 brakes: {actuator: hydraulic}
 sensors:   # what the ECU sees (as scenarios/sensors/, docs/sensors.md)
   seed: 1

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 namespace tl::ctrl {
 namespace {
@@ -155,6 +156,153 @@ TEST(AdaptiveSmc, ActivationWindowSpeedAndDemand) {
   EXPECT_EQ(c.update({3.6, 20.0, 10.0, 2500.0, 0.0}, 0.001).phase, Phase::Inactive);
   EXPECT_EQ(c.update({2.0, 0.5, 0.4, 2500.0, 0.0}, 0.001).phase, Phase::Inactive);  // below min_speed
   EXPECT_EQ(c.update({2.0, 20.0, 20.0, 5.0, 0.0}, 0.001).phase, Phase::Inactive);   // demand under the threshold
+}
+
+TEST(AdaptiveSmc, BoundaryLayerWidensWithTheSensorEdgePeriod) {
+  // width = boundary_layer + (2 K / pi) travel / v*: the switching term K sat(x / width) / b_hat.
+  auto p = params();
+  p.smoothing = Smoothing::BoundaryLayer;
+  p.boundary_layer = 0.5;
+  for (double v : {25.0, 5.0}) {
+    AdaptiveSmc fixed(p);
+    auto q = p;
+    q.boundary_layer_travel = 0.04;
+    AdaptiveSmc wide(q);
+    const WheelMeasurement m{0.0, v, v * (1.0 - 0.15) + 0.1, 2500.0, 0.0};  // x = -0.1 m/s, inside both
+    const SmcTerms t = fixed.terms(m, Phase::Braking, 0.15);
+    ASSERT_NEAR(t.x, -0.1, 1e-12);
+    const double w = 0.5 + 2.0 * 200.0 / std::acos(-1.0) * 0.04 / v;
+    const double du = fixed.update(m, 0.001).control - wide.update(m, 0.001).control;
+    EXPECT_NEAR(du * t.b_hat, 200.0 * t.x / 0.5 - 200.0 * t.x / w, 1e-9) << v;
+  }
+}
+
+TEST(AdaptiveSmc, RegressorSlipMinReadsTheTireAtTheFloorWhileBraking) {
+  auto p = params();
+  p.regressor_slip_min = 0.0;
+  AdaptiveSmc floor(p), paper(params());
+  // A sensed slip of -0.02 while braking: the paper's regressor is a driving force (phi_hat > 0),
+  // the floored one the tire at slip 0 (no force, phi_hat = 0).
+  const WheelMeasurement m{0.0, 20.0, 20.4, 2500.0, 0.0};
+  EXPECT_GT(paper.terms(m, Phase::Braking, 0.15).phi_hat, 0.0);
+  EXPECT_DOUBLE_EQ(floor.terms(m, Phase::Braking, 0.15).phi_hat, 0.0);
+  // Above the floor, and in traction, nothing changes.
+  const WheelMeasurement b{0.0, 20.0, 17.0, 2500.0, 0.0};
+  EXPECT_DOUBLE_EQ(floor.terms(b, Phase::Braking, 0.15).phi_hat, paper.terms(b, Phase::Braking, 0.15).phi_hat);
+  const WheelMeasurement d{0.0, 5.0, 8.0, 0.0, 1500.0};
+  EXPECT_DOUBLE_EQ(floor.terms(d, Phase::Traction, -0.1).phi_hat, paper.terms(d, Phase::Traction, -0.1).phi_hat);
+  // mu_hat does not move at a sensed slip below the floor (phi_hat = 0).
+  const double mu0 = floor.state().mu_hat;
+  floor.update(m, 0.001);
+  EXPECT_DOUBLE_EQ(floor.state().mu_hat, mu0);
+}
+
+// lambda_d: the lumped-disturbance adaptation (docs/controller.md, "Through a real signal chain").
+
+TEST(AdaptiveSmc, WithoutLambdaDThereIsNoDisturbanceEstimate) {
+  auto p = params();
+  p.smoothing = Smoothing::BoundaryLayer;
+  AdaptiveSmc a(p);
+  p.lambda_d = 1e-3;
+  AdaptiveSmc b(p);
+  // The first tick: d_hat starts at 0, so both give the paper's command.
+  const WheelCommand ca = a.update({0.0, 20.0, 19.0, 2500.0, 0.0}, 0.001);
+  const WheelCommand cb = b.update({0.0, 20.0, 19.0, 2500.0, 0.0}, 0.001);
+  EXPECT_DOUBLE_EQ(ca.brake_torque, cb.brake_torque);
+  EXPECT_DOUBLE_EQ(a.state().d_hat, 0.0);
+  // d d_hat/dt = x / lambda_d, one Euler step: x = (20 - 19) - 0.15 x 20 = -2 m/s.
+  EXPECT_NEAR(b.state().d_hat, 0.001 * -2.0 / 1e-3, 1e-12);
+}
+
+TEST(AdaptiveSmc, DisturbanceAdaptationLeavesTheFreeRollingTrap) {
+  // A free-rolling wheel (r w = v, slip 0: phi_hat = 0, so mu_hat cannot move) under full
+  // demand: the paper's law with K = 200 and T_b over-estimated by 25 % asks for a constant
+  // small torque for ever; with d_hat the request grows until it reaches the driver's demand,
+  // where the conditional integration stops d_hat.
+  auto p = params();
+  p.smoothing = Smoothing::BoundaryLayer;
+  AdaptiveSmc a(p);
+  p.lambda_d = 1e-3;
+  AdaptiveSmc b(p);
+  const WheelMeasurement m{0.0, 20.0, 20.0, 2500.0, 0.0};
+  const double first = a.update(m, 0.001).brake_torque;
+  double last_a = first, last_b = 0.0, d_at_limit = 0.0;
+  for (int i = 0; i < 400; ++i) {
+    last_a = a.update(m, 0.001).brake_torque;
+    const double prev_b = last_b;
+    last_b = b.update(m, 0.001).brake_torque;
+    if (last_b < 2500.0) {
+      ASSERT_GE(last_b, prev_b);  // d_hat only ever adds brake here
+    } else if (d_at_limit == 0.0) {
+      d_at_limit = b.state().d_hat;
+    }
+  }
+  EXPECT_DOUBLE_EQ(last_a, first);
+  EXPECT_LT(first, 1000.0);
+  EXPECT_DOUBLE_EQ(last_b, 2500.0);  // clamped at the demand: the modulator's source
+  EXPECT_LT(d_at_limit, 0.0);
+  // Frozen once the request is at the demand: one more tick of the held request does not wind up.
+  const double d_held = b.state().d_hat;
+  b.update(m, 0.001);
+  EXPECT_DOUBLE_EQ(b.state().d_hat, d_held);
+}
+
+TEST(AdaptiveSmc, DisturbanceEstimateIsFrozenAtZeroBrakeAndProjected) {
+  auto p = params();
+  p.smoothing = Smoothing::BoundaryLayer;
+  p.lambda_d = 1e-6;  // violent
+  AdaptiveSmc c(p);
+  // slip 0.5: x > 0, the law asks for no brake at all: d_hat must not grow.
+  for (int i = 0; i < 100; ++i) {
+    const WheelCommand cmd = c.update({i * 0.001, 20.0, 10.0, 2500.0, 0.0}, 0.001);
+    ASSERT_DOUBLE_EQ(cmd.brake_torque, 0.0);
+  }
+  EXPECT_DOUBLE_EQ(c.state().d_hat, 0.0);
+  // Far below the reference the estimate runs to the model's bound -Pi and stays there.
+  AdaptiveSmc d(p);
+  const WheelMeasurement m{0.0, 20.0, 19.9, 1.0e6, 0.0};  // a demand the request never reaches
+  d.update(m, 0.001);
+  const double Pi = d.terms(m, Phase::Braking, 0.15).Pi;
+  for (int i = 0; i < 10; ++i) d.update(m, 0.001);
+  EXPECT_DOUBLE_EQ(d.state().d_hat, -Pi);
+}
+
+// The paper's plant, eqs. (1)-(2), with a constant torque disturbance the law does not know
+// (the brake gives 150 N m more than asked, as a brake-gain error would). With the boundary
+// layer the paper's law settles off the surface, at x = phi b Td / K; d_hat removes the offset.
+double settled_x(std::optional<double> lambda_d) {
+  auto p = params(0.0);
+  p.smoothing = Smoothing::BoundaryLayer;
+  p.boundary_layer = 0.5;
+  p.mu_init = 0.7;  // the true mu: only the disturbance is unknown
+  p.lambda = 1e12;  // and mu_hat held there
+  p.lambda_d = lambda_d;
+  AdaptiveSmc c(p);
+  const WheelModel& m = c.estimated_model();  // = the plant (no model error)
+  const double mu = 0.7, s_d = 0.15, dt = 1e-4, Td = 150.0;
+  const double r = m.wheel_radius, I = m.wheel_inertia, M = m.mass, fz = M * m.gravity;
+  double v = 20.0, vw = v * (1.0 - s_d);
+  for (int i = 0; i < 5000; ++i) {  // 0.5 s
+    const WheelCommand cmd = c.update({i * dt, v, vw, 2500.0, 0.0}, dt);
+    const double T = -(cmd.brake_torque + Td);
+    const double s = (v - vw) / std::max(v, vw);
+    const double fx = -mu / m.tire.mu0 * tire::nominal_force(m.tire, s, fz);
+    const double frr = (m.c1 + m.c2 * v * v) * fz;
+    const double vdot = (fx - frr - m.air_drag * v * v) / M;
+    const double rwdot = r * (T - m.viscous_friction * vw / r - r * frr - r * fx) / I;
+    v += dt * vdot;
+    vw += dt * rwdot;
+  }
+  return (v - vw) - s_d * v;
+}
+
+TEST(AdaptiveSmc, DisturbanceAdaptationRemovesTheBoundaryLayerOffset) {
+  const double x_paper = settled_x(std::nullopt);
+  const double x_d = settled_x(1e-4);  // PI loop s^2 + (K / phi) s + 1 / lambda_d: slow root 25 1/s
+  // The layer's proportional law: K x / phi balances b Td, x = phi b Td / K.
+  const double b = 0.3 / 1.3;
+  EXPECT_NEAR(x_paper, 0.5 * b * 150.0 / 200.0, 0.01);
+  EXPECT_LT(std::abs(x_d), 1e-3);
 }
 
 TEST(Passthrough, DriverTorquesPassClipped) {

@@ -44,9 +44,21 @@ struct AdaptiveSmcParams {
   double mu_min = 0.05;         ///< projection bounds on mu_hat, 1
   double mu_max = 1.2;          ///< 1
   std::optional<double> mu_init;  ///< initial mu_hat, 1; empty: sqrt(mu_min mu_max) (eq. 22)
+  /// Adaptation gain of a lumped disturbance d_hat in dx/dt = pi + mu phi + d - b u, s^2:
+  /// d d_hat/dt = x / lambda_d, projected on [-Pi, Pi], frozen while the brake request is
+  /// saturated the way x pushes it; empty: no d_hat (the paper's law, exactly).
+  std::optional<double> lambda_d;
+  /// Braking: the regressor phi_hat (and the tire force mu_hat phi_hat) read at
+  /// max(s, regressor_slip_min), 1; a braked wheel's tire cannot drive the car, so a sensed
+  /// slip below it is sensor error; empty: at the sensed slip (the paper).
+  std::optional<double> regressor_slip_min;
   Smoothing smoothing = Smoothing::LowPass;
   double filter_cutoff = 30.0;  ///< low-pass cut-off on u, Hz
   double boundary_layer = 0.2;  ///< width of sat(x / width), m/s
+  /// Wheel travel between two wheel-speed sensor edges, 2 pi r / teeth, m: the layer widens to
+  /// boundary_layer + (2 K / pi) travel / v*, as the ring's edge period travel / v* adds to the
+  /// loop's delay; empty: a fixed width (exactly as before).
+  std::optional<double> boundary_layer_travel;
   double max_brake_torque = 5000.0;  ///< T_max, N m: the brake torque stays in [0, T_max]
   // Activation: a time window if set, otherwise automatic.
   std::optional<double> active_from;  ///< s
@@ -69,12 +81,20 @@ void describe(V& v, AdaptiveSmcParams& p) {
            "how the discontinuous term is smoothed");
   v.positive("filter_cutoff", p.filter_cutoff, "Hz", "cut-off of the low-pass on u");
   v.positive("boundary_layer", p.boundary_layer, "m/s", "width of sat(x / width)");
+  v.positive("boundary_layer_travel", p.boundary_layer_travel, "m",
+             "wheel travel per sensor edge (2 pi r / teeth): the layer widens by (2 K / pi) travel / v*; unset: fixed");
   v.window_or_auto("active", p.active_from, p.active_until, "s",
                    "[t_on, t_off]: the law regulates only then; auto: while the driver's demand exceeds auto_threshold");
   v.open("model_error", p.model_error, -1.0, 10.0, "1", "relative error of every model parameter and of T_b (paper: 0.25)");
   v.positive("mu_min", p.mu_min, "1", "lower projection bound on mu_hat");
   v.positive("mu_max", p.mu_max, "1", "upper projection bound on mu_hat");
   v.positive("mu_init", p.mu_init, "1", "initial mu_hat; default sqrt(mu_min mu_max) (eq. 22)");
+  v.positive("lambda_d", p.lambda_d, "s^2",
+             "adaptation gain of a lumped disturbance: d d_hat/dt = x / lambda_d on [-Pi, Pi], frozen while the "
+             "request saturates; unset: none, the paper's law (docs/controller.md)");
+  v.number("regressor_slip_min", p.regressor_slip_min, "1",
+           "braking: phi_hat read at max(s, this) (0: a braked tire does not drive; a lower sensed slip is sensor "
+           "error); unset: at the sensed slip, the paper");
   v.nonneg("auto_threshold", p.auto_threshold, "N m", "automatic activation: a demand above this engages the law");
   v.rule({"mu_max"}, false, [&] { return p.mu_max > p.mu_min; }, "'{P}.mu_max' must be greater than mu_min");
   v.rule({"mu_init"}, true, [&] { return !p.mu_init || (*p.mu_init >= p.mu_min && *p.mu_init <= p.mu_max); },
@@ -85,6 +105,7 @@ void describe(V& v, AdaptiveSmcParams& p) {
 struct AdaptiveSmcState {
   double mu_hat = 0.0;     ///< theta_hat, 1
   double u_filtered = 0.0; ///< low-passed control, N m
+  double d_hat = 0.0;      ///< lumped disturbance estimate (lambda_d set), m/s^2; 0 otherwise
   Phase last_phase = Phase::Inactive;
 };
 
