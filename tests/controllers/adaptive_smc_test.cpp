@@ -239,7 +239,10 @@ TEST(AdaptiveSmc, DisturbanceAdaptationLeavesTheFreeRollingTrap) {
   }
   EXPECT_DOUBLE_EQ(last_a, first);
   EXPECT_LT(first, 1000.0);
-  EXPECT_DOUBLE_EQ(last_b, 2500.0);  // clamped at the demand: the modulator's source
+  // Frozen on the tick it reaches the demand (the modulator's source): at most one tick's
+  // step (dt x / lambda_d) / b_hat = 0.001 x 3 / 1e-3 / (0.375 / 1.625) = 13 N m above it.
+  EXPECT_GE(last_b, 2500.0);
+  EXPECT_LT(last_b, 2500.0 + 14.0);
   EXPECT_LT(d_at_limit, 0.0);
   // Frozen once the request is at the demand: one more tick of the held request does not wind up.
   const double d_held = b.state().d_hat;
@@ -263,28 +266,29 @@ TEST(AdaptiveSmc, DisturbanceEstimateIsFrozenAtZeroBrakeAndProjected) {
   const WheelMeasurement m{0.0, 20.0, 19.9, 1.0e6, 0.0};  // a demand the request never reaches
   d.update(m, 0.001);
   const double Pi = d.terms(m, Phase::Braking, 0.15).Pi;
-  for (int i = 0; i < 10; ++i) d.update(m, 0.001);
+  for (int i = 0; i < 2000; ++i) d.update(m, 0.001);  // 2.9 m/s / 1e-6 s^2: Pi is reached in ~100 ticks
   EXPECT_DOUBLE_EQ(d.state().d_hat, -Pi);
 }
 
-// The paper's plant, eqs. (1)-(2), with a constant torque disturbance the law does not know
-// (the brake gives 150 N m more than asked, as a brake-gain error would). With the boundary
-// layer the paper's law settles off the surface, at x = phi b Td / K; d_hat removes the offset.
+// The paper's plant, eqs. (1)-(2), with the controller's own (25 % off) parameters, so that
+// the one error left is the paper's on the driver's torque: the law takes T_b_hat = 1.25 T_b,
+// a constant b 0.25 T_b too much in its dx/dt, so the wheel is under-braked. With the boundary
+// layer the paper's law settles off the surface, at x = -phi b 0.25 T_b / K; d_hat removes it.
 double settled_x(std::optional<double> lambda_d) {
-  auto p = params(0.0);
+  auto p = params(0.25);
   p.smoothing = Smoothing::BoundaryLayer;
   p.boundary_layer = 0.5;
-  p.mu_init = 0.7;  // the true mu: only the disturbance is unknown
+  p.mu_init = 0.7;  // the true mu: only the torque error is unknown
   p.lambda = 1e12;  // and mu_hat held there
   p.lambda_d = lambda_d;
   AdaptiveSmc c(p);
-  const WheelModel& m = c.estimated_model();  // = the plant (no model error)
-  const double mu = 0.7, s_d = 0.15, dt = 1e-4, Td = 150.0;
+  const WheelModel& m = c.estimated_model();  // the plant: the law's own parameters
+  const double mu = 0.7, s_d = 0.15, dt = 1e-4;
   const double r = m.wheel_radius, I = m.wheel_inertia, M = m.mass, fz = M * m.gravity;
   double v = 20.0, vw = v * (1.0 - s_d);
   for (int i = 0; i < 5000; ++i) {  // 0.5 s
     const WheelCommand cmd = c.update({i * dt, v, vw, 2500.0, 0.0}, dt);
-    const double T = -(cmd.brake_torque + Td);
+    const double T = -cmd.brake_torque;
     const double s = (v - vw) / std::max(v, vw);
     const double fx = -mu / m.tire.mu0 * tire::nominal_force(m.tire, s, fz);
     const double frr = (m.c1 + m.c2 * v * v) * fz;
@@ -298,10 +302,10 @@ double settled_x(std::optional<double> lambda_d) {
 
 TEST(AdaptiveSmc, DisturbanceAdaptationRemovesTheBoundaryLayerOffset) {
   const double x_paper = settled_x(std::nullopt);
-  const double x_d = settled_x(1e-4);  // PI loop s^2 + (K / phi) s + 1 / lambda_d: slow root 25 1/s
-  // The layer's proportional law: K x / phi balances b Td, x = phi b Td / K.
-  const double b = 0.3 / 1.3;
-  EXPECT_NEAR(x_paper, 0.5 * b * 150.0 / 200.0, 0.01);
+  const double x_d = settled_x(1e-4);  // PI loop s^2 + (K / phi) s + 1 / lambda_d: slow root 26 1/s
+  // The layer's proportional law: K x / phi balances -b 0.25 T_b, b = r_hat / I_hat.
+  const double b = 0.375 / 1.625;
+  EXPECT_NEAR(x_paper, -0.5 * b * 0.25 * 2500.0 / 200.0, 0.01);
   EXPECT_LT(std::abs(x_d), 1e-3);
 }
 
