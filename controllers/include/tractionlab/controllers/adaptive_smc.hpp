@@ -92,9 +92,9 @@ void describe(V& v, AdaptiveSmcParams& p) {
   v.positive("lambda_d", p.lambda_d, "s^2",
              "adaptation gain of a lumped disturbance: d d_hat/dt = x / lambda_d on [-Pi, Pi], frozen while the "
              "request saturates; unset: none, the paper's law (docs/controller.md)");
-  v.number("regressor_slip_min", p.regressor_slip_min, "1",
-           "braking: phi_hat read at max(s, this) (0: a braked tire does not drive; a lower sensed slip is sensor "
-           "error); unset: at the sensed slip, the paper");
+  v.open("regressor_slip_min", p.regressor_slip_min, -1.0, 1.0, "1",
+         "braking: phi_hat read at max(s, this) (0: a braked tire does not drive; a lower sensed slip is sensor "
+         "error); unset: at the sensed slip, the paper");
   v.nonneg("auto_threshold", p.auto_threshold, "N m", "automatic activation: a demand above this engages the law");
   v.rule({"mu_max"}, false, [&] { return p.mu_max > p.mu_min; }, "'{P}.mu_max' must be greater than mu_min");
   v.rule({"mu_init"}, true, [&] { return !p.mu_init || (*p.mu_init >= p.mu_min && *p.mu_init <= p.mu_max); },
