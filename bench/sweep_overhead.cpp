@@ -4,8 +4,11 @@
 //   load:    load_scenario_text with the run's overrides (what a worker did per run
 //            before the text was parsed once a worker; that load is printed too),
 //   physics: Simulation + run + complete_result (what a run is), no output written.
-// Usage: tl_sweep_overhead FILE N SEED KEY=DIST [KEY=DIST...] [--set key=value ...]
-// Prints the CPU time per run of each (ms), one process, one core.
+// Usage: tl_sweep_overhead FILE N SEED KEY=DIST [KEY=DIST...] [--set key=value ...] [--slice I/J] [--physics-only]
+// Prints the CPU time per run of each (ms), one process, one core. --slice I/J: only
+// the runs I, I+J, ... of the first N (J processes side by side, as a sweep's -jJ
+// workers share the machine: bench/sweep_overhead.sh); --physics-only: the physics
+// line alone (no load, parse or clone figures).
 #include <ctime>
 #include <cstdio>
 #include <string>
@@ -34,15 +37,33 @@ int main(int argc, char** argv) {
   spec.file = argv[1];
   spec.samples = std::stol(argv[2]);
   spec.seed = std::stoull(argv[3]);
+  std::size_t slice = 0, slices = 1;
+  bool physics_only = false;
   for (int i = 4; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--set" && i + 1 < argc) spec.sets.push_back(tl::parse_override(argv[++i]));
+    else if (a == "--slice" && i + 1 < argc) {
+      const std::string s = argv[++i];
+      const auto slash = s.find('/');
+      if (slash == std::string::npos) {
+        std::fprintf(stderr, "--slice %s: expected I/J\n", s.c_str());
+        return 2;
+      }
+      slice = std::stoul(s.substr(0, slash));
+      slices = std::stoul(s.substr(slash + 1));
+      if (slices == 0 || slice >= slices) {
+        std::fprintf(stderr, "--slice %s: expected 0 <= I < J\n", s.c_str());
+        return 2;
+      }
+    } else if (a == "--physics-only") physics_only = true;
     else spec.vary.push_back(tl::sweep::parse_vary(a));
   }
   const std::string text = tl::io::read_file(spec.file);
   const tl::sweep::Expansion e(spec);
   double load = 0.0, physics = 0.0, sink = 0.0;
-  for (std::size_t i = 0; i < e.size(); ++i) {
+  std::size_t runs = 0;
+  for (std::size_t i = slice; i < e.size(); i += slices) {
+    ++runs;
     const tl::sweep::RunSpec r = e.at(i);
     std::vector<tl::Override> ov = spec.sets;
     for (auto& o : r.overrides()) ov.push_back(o);
@@ -57,7 +78,11 @@ int main(int argc, char** argv) {
     physics += t2 - t1;
     if (auto it = res.metrics.find("stopping_distance_m"); it != res.metrics.end() && it->second) sink += *it->second;
   }
-  const double n = static_cast<double>(e.size());
+  const double n = static_cast<double>(runs);
+  if (physics_only) {
+    std::printf("runs %zu  physics %.4f ms/run  (checksum %.6g)\n", runs, 1e3 * physics / n, sink);
+    return 0;
+  }
   // The scenario text's YAML parse alone, and a clone of the parsed tree.
   // A load as a sweep's worker does it: the text parsed once (ParsedScenario), a
   // clone of the tree with the run's overrides read a run.
@@ -90,7 +115,8 @@ int main(int argc, char** argv) {
     parse = t1 - t0;
     clone = cpu_s() - t1;
   }
-  std::printf("yaml parse of the text %.4f ms/run, clone of the tree %.4f ms/run\n", 1e3 * parse / n, 1e3 * clone / n);
-  std::printf("runs %zu  load %.4f ms/run  physics %.4f ms/run  (checksum %.6g)\n", e.size(), 1e3 * load / n, 1e3 * physics / n, sink);
+  const double all = static_cast<double>(e.size());
+  std::printf("yaml parse of the text %.4f ms/run, clone of the tree %.4f ms/run\n", 1e3 * parse / all, 1e3 * clone / all);
+  std::printf("runs %zu  load %.4f ms/run  physics %.4f ms/run  (checksum %.6g)\n", runs, 1e3 * load / n, 1e3 * physics / n, sink);
   return 0;
 }

@@ -33,6 +33,7 @@ void FieldReader::closed(const char* key, double& x, double lo, double hi, const
       os << "'" << p << "' must lie in [" << lo << ", " << hi << "]" << note;
       r_.fail(n, p, os.str());
     }
+    this->note(p, KeyTrace::Check::Closed, x, lo, hi);
   });
 }
 
@@ -44,6 +45,7 @@ void FieldReader::at_most(const char* key, double& x, double hi, const char*, co
       os << "'" << p << "' must be <= " << hi << note;
       r_.fail(n, p, os.str());
     }
+    this->note(p, KeyTrace::Check::AtMost, x, 0.0, hi);
   });
 }
 

@@ -19,6 +19,8 @@
 #include <span>
 #include <sstream>
 #include <string>
+#include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "reader.hpp"
@@ -128,7 +130,9 @@ class FieldReader {
 
   template <class Pred>
   void rule(std::initializer_list<const char*> keys, bool at_key, Pred&& pred, const std::string& message) {
-    if (top().collect || pred()) return;
+    if (top().collect) return;
+    if (KeyTrace* t = r_.trace()) t->rule_sections.push_back(top().path);  // (its predicate may read any key of the section)
+    if (pred()) return;
     const char* k = *(keys.end() - 1);
     for (const char* c : keys)
       if (at(c)) {
@@ -145,19 +149,31 @@ class FieldReader {
   // Fields. T is double or std::optional<double>.
   template <class T>
   void number(const char* key, T& x, const char*, const char*) {
-    field(key, [&](const YAML::Node& n, const std::string& p) { x = r_.number(n, p); });
+    field(key, [&](const YAML::Node& n, const std::string& p) {
+      x = r_.number(n, p);
+      note(p, KeyTrace::Check::Number, x);
+    });
   }
   template <class T>
   void positive(const char* key, T& x, const char*, const char*) {
-    field(key, [&](const YAML::Node& n, const std::string& p) { x = r_.positive(n, p); });
+    field(key, [&](const YAML::Node& n, const std::string& p) {
+      x = r_.positive(n, p);
+      note(p, KeyTrace::Check::Positive, x);
+    });
   }
   template <class T>
   void nonneg(const char* key, T& x, const char*, const char*) {
-    field(key, [&](const YAML::Node& n, const std::string& p) { x = r_.nonneg(n, p); });
+    field(key, [&](const YAML::Node& n, const std::string& p) {
+      x = r_.nonneg(n, p);
+      note(p, KeyTrace::Check::Nonneg, x);
+    });
   }
   template <class T>
   void open(const char* key, T& x, double lo, double hi, const char*, const char*) {
-    field(key, [&](const YAML::Node& n, const std::string& p) { x = r_.in_open(n, p, lo, hi); });
+    field(key, [&](const YAML::Node& n, const std::string& p) {
+      x = r_.in_open(n, p, lo, hi);
+      note(p, KeyTrace::Check::Open, x, lo, hi);
+    });
   }
   void closed(const char* key, double& x, double lo, double hi, const char*, const char*, const char* note = "");
   void at_most(const char* key, double& x, double hi, const char*, const char*, const char* note);
@@ -298,7 +314,27 @@ class FieldReader {
     return what;
   }
   void sched(const char* key, Schedule& x, Schedule::Kind kind, bool pos, bool nonneg) {
-    field(key, [&](const YAML::Node& n, const std::string& p) { x = r_.schedule(n, p, kind, pos, nonneg); });
+    field(key, [&](const YAML::Node& n, const std::string& p) {
+      x = r_.schedule(n, p, kind, pos, nonneg);
+      if (n.IsScalar()) note(p, pos ? KeyTrace::Check::Positive : nonneg ? KeyTrace::Check::Nonneg : KeyTrace::Check::Number, x);
+    });
+  }
+  // A key a simple field reader stored (its check alone decides the value: KeyTrace).
+  template <class T>
+  void note(const std::string& p, KeyTrace::Check check, T& x, double lo = 0.0, double hi = 0.0) const {
+    KeyTrace* t = r_.trace();
+    if (!t) return;
+    KeyTrace::Key* k = t->find(p);
+    if (!k) return;
+    ++k->simple;
+    k->check = check;
+    k->lo = lo;
+    k->hi = hi;
+    k->at = &x;
+    if constexpr (std::is_same_v<T, double>) k->field = KeyTrace::Field::Double;
+    else if constexpr (std::is_same_v<T, std::optional<double>>) k->field = KeyTrace::Field::Optional;
+    else if constexpr (std::is_same_v<T, Schedule>) k->field = KeyTrace::Field::Schedule;
+    else static_assert(sizeof(T) == 0, "a field of another type");
   }
   std::vector<double> number_list(const YAML::Node& n, const std::string& p, const NumberList& shape) const;
   void read_params(const YAML::Node& n, const std::string& p, std::map<std::string, std::string>& x) const;

@@ -422,7 +422,8 @@ YAML::Node parse_root(const std::string& text, const std::string& file) {
 // locations of the expect entries, in order, where the tree's marks are not the
 // text's (a clone: ParsedScenario).
 Scenario read_applied(YAML::Node root, const std::string& file, const std::vector<Override>& overrides,
-                      const std::set<std::string>& created, const std::vector<std::string>* expect_where);
+                      const std::set<std::string>& created, const std::vector<std::string>* expect_where,
+                      KeyTrace* trace = nullptr);
 
 Scenario read_scenario(YAML::Node root, const std::string& file, const std::vector<Override>& overrides,
                        const std::vector<std::string>* expect_where) {
@@ -432,9 +433,30 @@ Scenario read_scenario(YAML::Node root, const std::string& file, const std::vect
 }
 
 // read_scenario after its overrides are in the tree (`created`: the paths they created).
+// The quarter car's wheel mass where the vehicle section gives none.
+void default_wheel_mass(const YAML::Node& vehicle, Scenario& sc) {
+  if (!sc.car() && !vehicle["wheel_mass"]) sc.vehicle.wheel_mass = std::min(20.0, 0.1 * sc.vehicle.mass);
+}
+
+// The rules that read values of the scenario across sections, in read_applied's order,
+// with the one value read_applied derives before them (ParsedScenario::known_valid runs
+// them again on a scenario whose numbers it changed). A check that read_applied adds on
+// values of the struct (not through the Reader) must be added here too.
+void recheck_rules(const Reader& r, const YAML::Node& root, Scenario& sc) {
+  const YAML::Node v = root["vehicle"], rd = root["road"], d = root["driver"];
+  default_wheel_mass(v, sc);
+  check_vehicle(r, v, sc);
+  check_road(r, rd, sc);
+  check_driver(r, d, sc);
+  check_brakes(r, root, sc);
+  check_timing(r, root, sc);
+}
+
 Scenario read_applied(YAML::Node root, const std::string& file, const std::vector<Override>& overrides,
-                      const std::set<std::string>& created, const std::vector<std::string>* expect_where) {
-  const Reader r(file, overrides, created);
+                      const std::set<std::string>& created, const std::vector<std::string>* expect_where,
+                      KeyTrace* trace) {
+  Reader r(file, overrides, created);
+  r.set_trace(trace);
   Scenario sc;
   sc.file = file;
   r.map(root, "", keys_of());
@@ -460,7 +482,7 @@ Scenario read_applied(YAML::Node root, const std::string& file, const std::vecto
   }
   FieldReader fr(r, model);
   fr.read_section(vehicle, "vehicle", [&] { describe(fr, sc.vehicle); });
-  if (!sc.car() && !static_cast<const YAML::Node&>(vehicle)["wheel_mass"]) sc.vehicle.wheel_mass = std::min(20.0, 0.1 * sc.vehicle.mass);
+  default_wheel_mass(vehicle, sc);
   check_vehicle(r, vehicle, sc);
 
   // tire: one section for every wheel, or (car) tire: {front: SECTION, rear: SECTION}.
@@ -534,6 +556,14 @@ Scenario read_applied(YAML::Node root, const std::string& file, const std::vecto
 
   derive(sc);
   load_plugins(r, sc, plugin_front, plugin_rear);  // last: every other key is checked before a plugin's code runs
+  if (trace) {
+    const char* base = reinterpret_cast<const char*>(&sc);
+    for (auto& k : trace->keys) {
+      const char* at = static_cast<const char*>(k.at);
+      k.offset = at && at >= base && at < base + sizeof(Scenario) ? at - base : -1;
+      k.at = nullptr;
+    }
+  }
   return sc;
 }
 
@@ -578,8 +608,26 @@ struct ParsedScenario::Impl {
   mutable std::vector<WorkTree> work;
   mutable std::uint64_t clock = 0;
 
+  // The last load through check_load() that succeeded from a work tree, and what it
+  // did with the overrides' keys: known_valid()'s reference. Always a consistent
+  // triple (the overrides, the scenario they gave, the tree it was read from): a
+  // known_valid() that changes its numbers and then fails drops it.
+  struct Checked {
+    std::vector<Override> applied;
+    std::vector<KeyTrace::Key> keys;  // one per override, in order
+    std::vector<std::string> rule_sections;
+    Scenario sc;
+    YAML::Node tree;
+    std::set<std::string> created;
+  };
+  mutable std::optional<Checked> checked;
+
   // The run's scenario from a work tree; nullopt where none applies (the caller clones).
-  std::optional<Scenario> load_reusing(const std::vector<Override>& overrides) const;
+  // remember: keep it as `checked` (where known_valid() can use it).
+  std::optional<Scenario> load_reusing(const std::vector<Override>& overrides, bool remember) const;
+  Scenario load(const std::vector<Override>& overrides, bool remember) const;
+  void remember_checked(const std::vector<Override>& overrides, const KeyTrace& trace, const Scenario& sc, const YAML::Node& tree,
+                        const std::set<std::string>& created) const;
 };
 
 namespace {
@@ -612,7 +660,7 @@ std::optional<YAML::Node> leaf_at(const YAML::Node& root, const std::string& pat
 
 }  // namespace
 
-std::optional<Scenario> ParsedScenario::Impl::load_reusing(const std::vector<Override>& overrides) const {
+std::optional<Scenario> ParsedScenario::Impl::load_reusing(const std::vector<Override>& overrides, bool remember) const {
   if (!reusable) return std::nullopt;
   for (const auto& o : overrides)
     if (names_a_preset(o.path)) return std::nullopt;
@@ -665,13 +713,107 @@ std::optional<Scenario> ParsedScenario::Impl::load_reusing(const std::vector<Ove
   }
   w->used = ++clock;
   try {
-    return read_applied(w->tree, file, overrides, w->created, &expect_where);
+    if (!remember) return read_applied(w->tree, file, overrides, w->created, &expect_where);
+    KeyTrace trace;
+    for (const auto& o : overrides) trace.keys.push_back(KeyTrace::Key{o.path});
+    Scenario sc = read_applied(w->tree, file, overrides, w->created, &expect_where, &trace);
+    remember_checked(overrides, trace, sc, w->tree, w->created);
+    return sc;
   } catch (...) {
     // The message comes from the text; the tree is dropped (nothing it holds is
     // known to be as a clone would be after a read that stopped half way).
     work.erase(work.begin() + (w - work.data()));
     throw;
   }
+}
+
+namespace {
+
+// A key whose new number known_valid() can check alone: read once, as a number, by
+// one simple field reader (its check: KeyTrace::Check) into a field of the Scenario,
+// in a section without a rule of describe() (a rule's predicate may read any key of
+// its section). The rules across sections read the struct: recheck_rules().
+bool checkable_alone(const KeyTrace::Key& k, const std::vector<std::string>& rule_sections) {
+  if (k.numbers != 1 || k.simple != 1 || k.others != 0 || k.offset < 0) return false;
+  for (const auto& s : rule_sections)
+    if (s.empty() || k.path.rfind(s + ".", 0) == 0) return false;
+  return true;
+}
+
+// The simple field reader's check of v (Reader::number's range first).
+bool passes(const KeyTrace::Key& k, double v) {
+  if (std::abs(v) > kMaxMagnitude) return false;
+  switch (k.check) {
+    case KeyTrace::Check::Number: return true;
+    case KeyTrace::Check::Positive: return v > 0.0;
+    case KeyTrace::Check::Nonneg: return v >= 0.0;
+    case KeyTrace::Check::Open: return v > k.lo && v < k.hi;
+    case KeyTrace::Check::Closed: return !(v < k.lo || v > k.hi);
+    case KeyTrace::Check::AtMost: return v <= k.hi;
+  }
+  return false;
+}
+
+// Stores v as the simple field reader stored it (the field at its offset in sc: the
+// same member of another Scenario object).
+void store(Scenario& sc, const KeyTrace::Key& k, double v) {
+  char* at = reinterpret_cast<char*>(&sc) + k.offset;
+  switch (k.field) {
+    case KeyTrace::Field::Double: *reinterpret_cast<double*>(at) = v; break;
+    case KeyTrace::Field::Optional: *reinterpret_cast<std::optional<double>*>(at) = v; break;
+    case KeyTrace::Field::Schedule: {  // a constant (the key was a scalar): Reader::schedule's one point
+      Schedule& s = *reinterpret_cast<Schedule*>(at);
+      s.points.clear();
+      s.points.push_back({0.0, v});
+      break;
+    }
+  }
+}
+
+}  // namespace
+
+void ParsedScenario::Impl::remember_checked(const std::vector<Override>& overrides, const KeyTrace& trace, const Scenario& sc,
+                                            const YAML::Node& tree, const std::set<std::string>& created) const {
+  // Not for: a plugin (its probe sees the whole scenario), a .tir tire (its fit, at the
+  // static load), the same path twice or a path below another (which write wins).
+  bool usable = !sc.tire.is_tir() && !(sc.tire_rear && sc.tire_rear->is_tir());
+  for (const ControllerSpec* cs : {&sc.controller, &sc.controller_rear})
+    usable = usable && cs->type != ControllerType::Plugin && cs->library.empty() && !cs->plugin;
+  for (std::size_t i = 0; usable && i < overrides.size(); ++i)
+    for (std::size_t j = 0; usable && j < overrides.size(); ++j)
+      usable = i == j || (overrides[i].path != overrides[j].path && overrides[j].path.rfind(overrides[i].path + ".", 0) != 0);
+  if (!usable) return;
+  checked = Checked{overrides, trace.keys, trace.rule_sections, sc, tree, created};
+}
+
+bool ParsedScenario::known_valid(const std::vector<Override>& overrides) const {
+  const Impl& m = *impl_;
+  std::unique_lock<std::mutex> lock(m.work_mutex, std::try_to_lock);
+  if (!lock.owns_lock() || !m.checked) return false;
+  Impl::Checked& c = *m.checked;
+  if (overrides.size() != c.applied.size()) return false;
+  for (std::size_t i = 0; i < overrides.size(); ++i)
+    if (overrides[i].path != c.applied[i].path) return false;
+  std::vector<std::pair<std::size_t, double>> changed;
+  for (std::size_t i = 0; i < overrides.size(); ++i) {
+    if (overrides[i].value == c.applied[i].value) continue;
+    const KeyTrace::Key& k = c.keys[i];
+    if (!checkable_alone(k, c.rule_sections)) return false;
+    const std::optional<double> v = parse_number(overrides[i].value);
+    if (!v || !passes(k, *v)) return false;  // (the load gives the message)
+    changed.emplace_back(i, *v);
+  }
+  if (changed.empty()) return true;  // the overrides of the checked load
+  for (const auto& [i, v] : changed) store(c.sc, c.keys[i], v);
+  try {
+    const Reader r(m.file, overrides, c.created);
+    recheck_rules(r, c.tree, c.sc);
+  } catch (...) {
+    m.checked.reset();  // (its numbers are changed)
+    return false;
+  }
+  for (const auto& [i, v] : changed) c.applied[i].value = overrides[i].value;
+  return true;
 }
 
 ParsedScenario::ParsedScenario(std::string text, std::string file) {
@@ -695,14 +837,17 @@ ParsedScenario::ParsedScenario(std::string text, std::string file) {
   }
 }
 
-Scenario ParsedScenario::load(const std::vector<Override>& overrides) const {
-  const Impl& m = *impl_;
+Scenario ParsedScenario::load(const std::vector<Override>& overrides) const { return impl_->load(overrides, false); }
+Scenario ParsedScenario::check_load(const std::vector<Override>& overrides) const { return impl_->load(overrides, true); }
+
+Scenario ParsedScenario::Impl::load(const std::vector<Override>& overrides, bool remember) const {
+  const Impl& m = *this;
   bool fast = m.root.has_value();
   // (expect={}, a sweep's arm off, leaves no entry whose location could differ)
   for (const auto& o : overrides) fast = fast && (o.path != "expect" || o.value == "{}") && o.path.rfind("expect.", 0) != 0;
   if (fast) {
     try {
-      if (std::optional<Scenario> sc = m.load_reusing(overrides)) return std::move(*sc);
+      if (std::optional<Scenario> sc = m.load_reusing(overrides, remember)) return std::move(*sc);
       return read_scenario(YAML::Clone(*m.root), m.file, overrides, &m.expect_where);
     } catch (...) {  // the message from the text
     }

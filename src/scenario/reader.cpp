@@ -76,6 +76,7 @@ YAML::Node Reader::required(const YAML::Node& parent, const std::string& path, c
 }
 
 double Reader::number(const YAML::Node& n, const std::string& path) const {
+  note(path, true);
   if (!n.IsScalar()) fail(n, path, "'" + path + "' must be a number");
   const std::string& s = n.Scalar();
   const std::optional<double> v = parse_number(s);
@@ -110,6 +111,7 @@ double Reader::in_open(const YAML::Node& n, const std::string& path, double lo, 
 }
 
 std::string Reader::string(const YAML::Node& n, const std::string& path) const {
+  note(path, false);
   if (!n.IsScalar()) fail(n, path, "'" + path + "' must be a string");
   return n.Scalar();
 }
@@ -122,6 +124,7 @@ std::string Reader::choice(const YAML::Node& n, const std::string& path, const s
 }
 
 bool Reader::boolean(const YAML::Node& n, const std::string& path) const {
+  note(path, false);
   if (n.IsScalar()) {
     const std::string& s = n.Scalar();
     if (s == "true" || s == "on" || s == "yes") return true;

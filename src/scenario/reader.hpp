@@ -24,6 +24,31 @@ inline constexpr double kMaxMagnitude = 1e9;
 
 std::string join(const std::vector<std::string>& v);
 
+/// What one load did with the values of some keys (the paths of a sweep's overrides):
+/// how often the Reader read each as a number and otherwise, and the one simple field
+/// reader that stored it (its check and the field). ParsedScenario::known_valid()
+/// (loader.cpp) checks a run that changes only these numbers from it.
+struct KeyTrace {
+  enum class Check { Number, Positive, Nonneg, Open, Closed, AtMost };
+  enum class Field { Double, Optional, Schedule };
+  struct Key {
+    std::string path;
+    int numbers = 0, others = 0, simple = 0;  // Reader::number, other Reader reads, simple field readers
+    Check check = Check::Number;
+    double lo = 0.0, hi = 0.0;
+    Field field = Field::Double;
+    const void* at = nullptr;   // the field (in the scenario being read)
+    std::ptrdiff_t offset = -1;  // its offset in the Scenario; -1: not inside it
+  };
+  std::vector<Key> keys;
+  std::vector<std::string> rule_sections;  // sections where a rule of describe() ran
+  Key* find(const std::string& path) {
+    for (auto& k : keys)
+      if (k.path == path) return &k;
+    return nullptr;
+  }
+};
+
 class Reader {
  public:
   Reader(std::string file, std::vector<Override> ov, std::set<std::string> created = {})
@@ -48,6 +73,9 @@ class Reader {
   Schedule schedule(const YAML::Node& n, const std::string& path, Schedule::Kind kind, bool y_positive, bool y_nonneg) const;
 
   const std::string& file() const { return file_; }
+  /// The trace of this load's reads of some keys (none: not traced).
+  KeyTrace* trace() const { return trace_; }
+  void set_trace(KeyTrace* t) { trace_ = t; }
   /// Whether a --set override wrote `path` (or a key below it).
   bool overridden(const std::string& path) const {
     for (const auto& o : ov_)
@@ -59,6 +87,11 @@ class Reader {
   std::string file_;
   std::vector<Override> ov_;
   std::set<std::string> created_;  // paths that only the overrides created
+  KeyTrace* trace_ = nullptr;
+  void note(const std::string& path, bool number) const {
+    if (!trace_) return;
+    if (KeyTrace::Key* k = trace_->find(path)) ++(number ? k->numbers : k->others);
+  }
 };
 
 }  // namespace tl

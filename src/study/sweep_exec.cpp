@@ -121,18 +121,31 @@ struct WorkerContext {
   StoreKind store;
 };
 
-Scenario load_run(const WorkerContext& c, const RunSpec& run) {
+const std::vector<Override>& run_overrides(const WorkerContext& c, const RunSpec& run) {
   thread_local std::vector<Override> ov;  // reused: a worker loads a run after another
   ov.assign(c.spec.sets.begin(), c.spec.sets.end());
   for (auto& o : run.overrides()) ov.push_back(std::move(o));
-  return c.parsed.load(ov);
+  return ov;
 }
 
+Scenario load_run(const WorkerContext& c, const RunSpec& run) { return c.parsed.load(run_overrides(c, run)); }
+
 // Check one run in the worker: its scenario loads and validates; what it may write.
+// A run whose overrides change only numbers from the run checked before, each of a
+// key one simple check decides (ParsedScenario::known_valid), is valid without a
+// load; its estimate is the store's row (sqlite without --csv: no file of its own).
+// Any other run is loaded (its message, where it fails, is the load's).
 std::pair<unsigned char, std::string> check_one(const WorkerContext& c, const RunSpec& run) {
   if (c.store == StoreKind::Folders && run_complete(c.out.string(), run.id)) return {kDone, ""};
   try {
-    const Scenario sc = load_run(c, run);
+    const std::vector<Override>& ov = run_overrides(c, run);
+    const bool row_only = c.store == StoreKind::Sqlite && !c.csv;
+    if (row_only && c.parsed.known_valid(ov)) {
+      std::string p(sizeof kStoreRowBytes, '\0');
+      std::memcpy(p.data(), &kStoreRowBytes, sizeof kStoreRowBytes);
+      return {kValid, p};
+    }
+    const Scenario sc = c.parsed.check_load(ov);
     double bytes = 0.0;
     if (c.store == StoreKind::Folders) bytes = run_output_bytes(sc, c.csv);
     else bytes = kStoreRowBytes + (c.csv ? csv_rows(sc) * static_cast<double>(csv_columns(sc)) * kCsvBytesPerField : 0.0);

@@ -169,7 +169,9 @@ void validate_run(const SweepSpec& spec, const ParsedScenario& parsed, const Run
   std::vector<Override> ov = spec.sets;
   for (auto& o : r.overrides()) ov.push_back(o);
   try {
-    (void)parsed.load(ov);
+    // A run that changes only numbers from the run checked before (each decided by its
+    // key's own check) is valid without a load; any other is loaded (its message).
+    if (!parsed.known_valid(ov)) (void)parsed.check_load(ov);
   } catch (const ScenarioError& e) {
     throw SweepError("sweep run " + r.id + ": " + e.what());
   }

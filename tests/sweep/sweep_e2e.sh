@@ -28,6 +28,32 @@ expect_bad no-samples "needs --samples" --vary "vehicle.mass=uniform(350,450)"
 expect_bad bad-shard "--shard 3/3: expected 0 <= I < N" --grid road.mu=0.4,0.8 --shard 3/3
 expect_bad bad-set "--set sim.duraton=1: unknown key 'duraton'" --grid road.mu=0.4,0.8 --set sim.duraton=1
 
+# A bad value in a later run with the sqlite store, whose check does not load a run
+# that changes only numbers of keys one check decides (ParsedScenario::known_valid):
+# exactly the message of the load (the whole line, as the binary before that check
+# wrote it), exit 2, nothing written. A number out of range, beyond 1e9, not a number,
+# a choice, another shape, and rules across sections (wheel mass, control period).
+expect_line() {  # name line args...
+  local name=$1 line=$2
+  shift 2
+  "$TL" sweep "$PAPER" --out "$W/bad-$name" --store sqlite --quiet --no-plots "$@" >"$W/bad-$name.log" 2>&1
+  local rc=$?
+  [ $rc -eq 2 ] || fail "$name: exit $rc, expected 2 ($(cat "$W/bad-$name.log"))"
+  [ "$(cat "$W/bad-$name.log")" = "tractionlab sweep: $line" ] || fail "$name: message $(cat "$W/bad-$name.log"), expected: $line"
+  [ ! -e "$W/bad-$name" ] || fail "$name: bad input must write nothing, but $W/bad-$name exists"
+}
+expect_line sq-range "sweep run p0002: --set road.mu=0: 'road.mu' must be > 0, got 0" --grid road.mu=0.8,0.4,0
+expect_line sq-large "sweep run p0002: --set vehicle.mass=2e9: 'vehicle.mass' must lie in [-1e9, 1e9] (no physical value of a scenario is larger), got 2e9" \
+  --grid vehicle.mass=400,380,2e9
+expect_line sq-not-number "sweep run p0002: --set vehicle.mass=abc: 'vehicle.mass' must be a finite number, got 'abc'" --grid vehicle.mass=400,380,abc
+expect_line sq-choice "sweep run p0001: --set sim.plant=nosuch: unknown sim.plant 'nosuch' (expected one of: bullet, bullet_hinge, reference, ode)" \
+  --grid sim.plant=bullet,nosuch
+expect_line sq-shape "sweep run p0001: --set vehicle.mass=[1,2]: 'vehicle.mass' must be a number" --grid 'vehicle.mass=400,[1,2]'
+expect_line sq-rule "sweep run p0002: --set vehicle.wheel_mass=30: 'vehicle.wheel_mass' is too large: the mass carried includes the wheels" \
+  --set vehicle.wheel_mass=30 --grid vehicle.mass=400,350,25
+expect_line sq-period "sweep run p0002: $PAPER:43:9: 'controller.rate' must make the control period a whole number of physics steps (1 / (rate * dt) = 0.500000)" \
+  --grid sim.dt=0.001,0.0005,0.002
+
 # Single process, all cores.
 "$TL" sweep "$PAPER" --out "$W/single" "${AXES[@]}" >"$W/single.log" 2>&1 || fail "single: exit $? ($(cat "$W/single.log"))"
 [ -f "$W/single/sweep.csv" ] || fail "single: no sweep.csv"

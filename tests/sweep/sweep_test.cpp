@@ -527,6 +527,102 @@ TEST(SweepParsedScenario, RunsAfterRunsReuseTheTreeExactly) {
         {{"sim.duration", "0.6"}, {"sensors.wheel_speed.noise", "0.05"}, {"sensors", "{wheel_speed: {noise: 0.01}}"}}});
 }
 
+// A sweep's check of a run that changes only numbers (known_valid, no load): it may
+// say "valid" only where the load from the text succeeds, and where it says nothing
+// the check loads the run (check_load), whose message is the text's. Runs after runs
+// as a check worker sees them: numbers in and out of range, a value that is not a
+// number, a choice, a value of another shape, keys of sections with a rule, and the
+// rules across sections (wheel mass against mass, the control period against dt).
+struct QuickCase {
+  std::vector<Override> ov;
+  bool quick;  // known_valid is expected to answer (true) or to leave it to the load
+};
+
+void check_like_a_worker(const std::string& text, const std::string& file, const std::vector<QuickCase>& cases) {
+  const ParsedScenario p(text, file);
+  for (const auto& c : cases) {
+    std::string label;
+    for (const auto& o : c.ov) label += o.path + "=" + o.value + " ";
+    std::string want = "ok";
+    try {
+      (void)load_scenario_text(text, file, c.ov);
+    } catch (const ScenarioError& e) {
+      want = e.what();
+    }
+    const bool quick = p.known_valid(c.ov);
+    EXPECT_EQ(quick, c.quick) << label;
+    if (quick) {
+      EXPECT_EQ(want, "ok") << label << ": known valid, but the load fails";
+      continue;
+    }
+    std::string got = "ok";
+    try {
+      (void)p.check_load(c.ov);
+    } catch (const ScenarioError& e) {
+      got = e.what();
+    }
+    EXPECT_EQ(got, want) << label;
+  }
+}
+
+TEST(SweepParsedScenario, KnownValidOnlyWhereTheLoadSucceeds) {
+  const std::string file = "scenarios/paper/elhadri-braking.yaml";
+  const std::string text = text_of(file);
+  auto run = [](const char* mass, const char* mu) {
+    return std::vector<Override>{{"sim.duration", "0.6"}, {"vehicle.mass", mass}, {"road.mu", mu}};
+  };
+  check_like_a_worker(text, file,
+                      {{run("400", "0.5"), false},       // nothing checked yet: the load
+                       {run("400", "0.5"), true},        // the same overrides
+                       {run("372.25", "0.41"), true},    // new numbers, in range
+                       {run("-3", "0.41"), false},       // out of range (> 0): the load's message
+                       {run("0", "0.41"), false},        // the bound itself
+                       {run("2e9", "0.41"), false},      // beyond 1e9
+                       {run("abc", "0.41"), false},      // not a number
+                       {run("[1, 2]", "0.41"), false},   // another shape
+                       {run("1e2", "0.3"), true},        // after the bad ones: against the last good check
+                       {run("410", "[[0, 0.5], [1.0, 0.9]]"), false},  // a schedule where a number was
+                       {run("420", "0.5"), false},       // ... and a number again: loaded (the key was a list)
+                       {run("430", "0.55"), true},
+                       {run("430", "-0.2"), false},      // road.mu's check (a schedule's constant > 0)
+                       {run("430", "1e-300"), true}});
+  // A choice and a number where a choice goes; keys of sections with a rule (the
+  // controller's and the tire's): always loaded.
+  check_like_a_worker(text, file,
+                      {{{{"sim.plant", "bullet"}, {"controller.K", "200"}, {"tire.B", "10"}}, false},
+                       {{{"sim.plant", "reference"}, {"controller.K", "200"}, {"tire.B", "10"}}, false},
+                       {{{"sim.plant", "3"}, {"controller.K", "200"}, {"tire.B", "10"}}, false},
+                       {{{"sim.plant", "nosuch"}, {"controller.K", "200"}, {"tire.B", "10"}}, false},
+                       {{{"sim.plant", "bullet"}, {"controller.K", "250"}, {"tire.B", "10"}}, false},
+                       {{{"sim.plant", "bullet"}, {"controller.K", "-1"}, {"tire.B", "10"}}, false},
+                       {{{"sim.plant", "bullet"}, {"controller.K", "200"}, {"tire.B", "12"}}, false}});
+  // Rules across sections: the wheel mass must stay below the mass; the control period
+  // and the delays whole steps of dt, dt at most 0.01 s, at most 1e9 steps.
+  auto wm = [](const char* mass) {
+    return std::vector<Override>{{"sim.duration", "0.6"}, {"vehicle.wheel_mass", "30"}, {"vehicle.mass", mass}};
+  };
+  check_like_a_worker(text, file,
+                      {{wm("400"), false},
+                       {wm("31"), true},
+                       {wm("30"), false},    // the rule fails on the new numbers: the reference is dropped
+                       {wm("25"), false},
+                       {wm("350"), false},   // loaded (no reference), and kept
+                       {wm("360"), true}});
+  auto dt = [](const char* step, const char* duration) {
+    return std::vector<Override>{{"sim.dt", step}, {"sim.duration", duration}};
+  };
+  check_like_a_worker(text, file,
+                      {{dt("0.001", "0.6"), false},
+                       {dt("0.0005", "0.6"), true},   // 2 steps a control period
+                       {dt("0.001", "2e6"), false},   // 2e9 steps
+                       {dt("0.001", "0.7"), false},   // loaded (the reference was dropped)
+                       {dt("0.002", "0.7"), false},   // half a step a control period
+                       {dt("0.001", "0.8"), false},
+                       {dt("0.02", "0.8"), false},    // above 0.01 s
+                       {dt("0.001", "0.9"), false},
+                       {dt("0.001", "1.0"), true}});
+}
+
 TEST(SweepParsedScenario, CarsWithPresetsAndBadTextsToo) {
   const std::string car = "scenarios/car/straight-dry-abs.yaml";
   same(text_of(car), car,

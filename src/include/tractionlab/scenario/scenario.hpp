@@ -278,6 +278,15 @@ class ParsedScenario {
  public:
   ParsedScenario(std::string text, std::string file);
   Scenario load(const std::vector<Override>& overrides) const;
+  /// load(), and keep what it did with the overrides' keys for known_valid().
+  Scenario check_load(const std::vector<Override>& overrides) const;
+  /// True where a load with these overrides is known to succeed: they differ from
+  /// those of the last check_load() that succeeded (or the last known_valid() that was
+  /// true) only in numbers of keys that one simple check decides (> 0, >= 0, a range;
+  /// no rule of their section), each passing it, and the rules across sections pass
+  /// on the scenario with the new numbers. False: not known (load() to know; its
+  /// message). A sweep's check of a run that changes only numbers (docs/campaigns.md).
+  bool known_valid(const std::vector<Override>& overrides) const;
   const std::string& text() const;
   const std::string& file() const;
 
