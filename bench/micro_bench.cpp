@@ -151,26 +151,8 @@ BENCHMARK(BM_SimulationStepCsv)->Arg(1000)->Arg(100)->ArgNames({"rate_hz"});
 // from 1.1 s to 3.6 s), whole runs: simulation set-up, every tick, the metrics and
 // the CSV (rate_hz 0: none) into /dev/null; the scenario file is parsed once
 // outside the loop (the process start and YAML parse, ~10 ms, are in whole_run.sh).
-void BM_PaperRun(benchmark::State& st) {
+void paper_runs(benchmark::State& st, const char* file) {
   const long rate = st.range(0);
-  const tl::Scenario sc = rate > 0 ? paper({"sim.output_rate=" + std::to_string(rate)}) : paper();
-  std::ofstream csv("/dev/null", std::ios::binary);
-  double simulated = 0.0;
-  for (auto _ : st) {
-    tl::Simulation sim(sc, rate > 0 ? &csv : nullptr);
-    sim.run();
-    simulated += sim.t();
-    benchmark::DoNotOptimize(sim.t());
-  }
-  st.counters["x_real_time"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
-}
-BENCHMARK(BM_PaperRun)->Arg(0)->Arg(1000)->Arg(100)->ArgNames({"rate_hz"});
-
-// The same manoeuvre with the MF 6.1 tire (issue 11: at least 3000x real time with CSV at
-// 100 Hz); the .tir file is read once, outside the loop, as the scenario is.
-void BM_PaperRunTir(benchmark::State& st) {
-  const long rate = st.range(0);
-  const char* file = "paper/elhadri-braking-tir.yaml";
   const tl::Scenario sc = rate > 0 ? paper({"sim.output_rate=" + std::to_string(rate)}, file) : paper({}, file);
   std::ofstream csv("/dev/null", std::ios::binary);
   double simulated = 0.0;
@@ -182,6 +164,12 @@ void BM_PaperRunTir(benchmark::State& st) {
   }
   st.counters["x_real_time"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
+void BM_PaperRun(benchmark::State& st) { paper_runs(st, "paper/elhadri-braking.yaml"); }
+BENCHMARK(BM_PaperRun)->Arg(0)->Arg(1000)->Arg(100)->ArgNames({"rate_hz"});
+
+// The same manoeuvre with the MF 6.1 tire (issue 11: at least 3000x real time with CSV at
+// 100 Hz); the .tir file is read once, outside the loop, as the scenario is.
+void BM_PaperRunTir(benchmark::State& st) { paper_runs(st, "paper/elhadri-braking-tir.yaml"); }
 BENCHMARK(BM_PaperRunTir)->Arg(0)->Arg(100)->ArgNames({"rate_hz"});
 
 // What a run pays before its first tick once the scenario is parsed: the

@@ -8,24 +8,13 @@
 #include "tractionlab/plant/car_fleet.hpp"
 #include "tractionlab/plant/plant.hpp"
 #include "tractionlab/sim/simulation.hpp"
+#include "fixtures.hpp"
 
 namespace tl {
 namespace {
 
 // A sedan on a uniform road with the scenario library's tire; `extra` is appended.
-std::string car_yaml(const std::string& extra) {
-  return R"(name: car
-vehicle: {model: car, preset: sedan}
-tire:
-  model: magic_formula
-  B: 10
-  C: 1.9
-  D: 1.0
-  E: 0.9
-  similarity: linear
-  lateral: {B: 12, C: 1.3, D: 1.0, E: -1.0}
-)" + extra;
-}
+std::string car_yaml(const std::string& extra) { return test::sedan_yaml(extra); }
 
 Scenario load(const std::string& text, const std::vector<std::string>& sets = {}) {
   std::vector<Override> ov;

@@ -9,18 +9,12 @@
 
 #include "tractionlab/plant/plant.hpp"
 #include "tractionlab/scenario/scenario.hpp"
+#include "fixtures.hpp"
 
 namespace tl {
 namespace {
 
-const std::string kBase = R"(name: qc
-vehicle: {mass: 400, wheel_inertia: 1.3, wheel_radius: 0.3, air_drag: 0.3, rolling_resistance: {c1: 0.01, c2: 6.5e-6}}
-tire: {model: magic_formula, B: 10, C: 1.9, D: 1.0, E: 0.97}
-road: {mu: 0.8}
-initial: {speed: 20}
-driver: {brake_torque: 0}
-sim: {duration: 5}
-)";
+const std::string kBase = test::quarter_car_yaml("20");
 
 void step1(Plant& p, WheelActuation a) {
   const WheelActuation acts[] = {a};

@@ -11,35 +11,17 @@
 
 #include "tractionlab/plant/plant.hpp"
 #include "tractionlab/scenario/scenario.hpp"
+#include "fixtures.hpp"
 
 namespace tl {
 namespace {
 
 constexpr double kDt = 0.001;
 
-const std::string kQuarterCar = R"(name: qc
-vehicle: {mass: 400, wheel_inertia: 1.3, wheel_radius: 0.3, air_drag: 0.3, rolling_resistance: {c1: 0.01, c2: 6.5e-6}}
-tire: {model: magic_formula, B: 10, C: 1.9, D: 1.0, E: 0.97}
-road: {mu: 0.8}
-initial: {speed: 3}
-driver: {brake_torque: 0}
-sim: {duration: 5}
-)";
+const std::string kQuarterCar = test::quarter_car_yaml("3");
 
 std::string car_yaml(const std::string& extra) {
-  return R"(name: car
-vehicle: {model: car, preset: sedan}
-tire:
-  model: magic_formula
-  B: 10
-  C: 1.9
-  D: 1.0
-  E: 0.9
-  similarity: linear
-  lateral: {B: 12, C: 1.3, D: 1.0, E: -1.0}
-driver: {brake_pedal: 0}
-sim: {duration: 5}
-)" + extra;
+  return test::sedan_yaml("driver: {brake_pedal: 0}\nsim: {duration: 5}\n" + extra);
 }
 
 Scenario load(const std::string& text, const std::vector<std::string>& sets) {
