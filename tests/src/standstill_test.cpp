@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -197,11 +198,21 @@ TEST(Standstill, CarCoastDownStopsExactlyAndStays) {
 // The car on a grade (road.grade along +x). From rest with the brakes held it stays; a
 // free-rolling car stays where the grade is below c1 (the rolling resistance c1 F_z
 // holds m g sin(theta) ~ m g theta at rest) and rolls back where it is above.
-std::unique_ptr<Plant> car_on(double grade, double speed) {
-  const Scenario sc = load(car_yaml("road: {mu: 1.0, grade: " + std::to_string(grade) + "}\ninitial: {speed: " +
-                                    std::to_string(speed) + "}\n"),
-                           {});
-  return make_plant(sc);
+// A plant reads its scenario for its whole life: the scenario is kept with it (declared
+// first, so it is destroyed last).
+struct CarOnGrade {
+  std::unique_ptr<Scenario> sc;
+  std::unique_ptr<Plant> plant;
+  Plant& operator*() { return *plant; }
+  Plant* operator->() { return plant.get(); }
+};
+
+CarOnGrade car_on(double grade, double speed) {
+  auto sc = std::make_unique<Scenario>(load(car_yaml("road: {mu: 1.0, grade: " + std::to_string(grade) +
+                                                     "}\ninitial: {speed: " + std::to_string(speed) + "}\n"),
+                                            {}));
+  auto plant = make_plant(*sc);
+  return {std::move(sc), std::move(plant)};
 }
 
 double run_car(Plant& p, double seconds, double brake, double drive_rear, bool* sub = nullptr) {

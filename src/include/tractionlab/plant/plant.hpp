@@ -74,6 +74,7 @@ class Plant {
   virtual std::string name() const = 0;
 };
 
+/// The plant of `sc`. It keeps references into `sc`: the scenario must outlive the plant.
 std::unique_ptr<Plant> make_plant(const Scenario& sc);
 
 }  // namespace tl
