@@ -14,6 +14,13 @@ Each round measures, one right after the other and in alternating order:
 and OLD=PATH adds the same sweep with another binary in each round. At the end: the
 median, the lowest and the highest per-round overhead of each binary.
 
+The sweep's CPU is also given as user and system time a run (beyond the start), and,
+for a binary whose workers write TL_SWEEP_CPU_LOG (since 21 Dec 2026, store5), the
+overhead against the physics timed inside its own run workers ("in situ": the same
+binary, processes and minute; the bench binary's physics is compiled apart, and its
+LTO inlines the physics differently, docs/campaigns.md):
+  in situ overhead per run = (CPU(sweep) - physics in its workers) beyond the start / (N - J)
+
   python3 bench/sweep_overhead_paired.py [BUILD_DIR=build] [RUNS=1000] [JOBS=2] [ROUNDS=9]
   OLD=/path/to/old/tractionlab python3 bench/sweep_overhead_paired.py build 1000 2 9
 """
@@ -44,6 +51,11 @@ def children_cpu():
     return r.ru_utime + r.ru_stime
 
 
+def children_us():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime, r.ru_stime
+
+
 def load():
     with open("/proc/loadavg") as f:
         return f.read().split()[0]
@@ -62,18 +74,31 @@ def physics_ms():
 
 
 def sweep_cpu(tl, samples):
+    """(user s, sys s, physics s timed in its run workers or None) of one sweep."""
     out = os.path.join(TMP, "sweep")
+    log = os.path.join(TMP, "cpu.log")
     shutil.rmtree(out, ignore_errors=True)
-    before = children_cpu()
+    if os.path.exists(log):
+        os.remove(log)
+    u0, s0 = children_us()
     subprocess.run([tl, "sweep", PAPER, "--out", out, "--samples", str(samples), "--seed", "7", "--vary", VARY[0],
                     "--vary", VARY[1], "--store", "sqlite", f"-j{J}", "--quiet", "--no-plots"],
-                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    return children_cpu() - before
+                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                   env=dict(os.environ, TL_SWEEP_CPU_LOG=log))
+    u1, s1 = children_us()
+    physics = None
+    if os.path.exists(log):
+        with open(log) as f:
+            physics = sum(float(l.split()[l.split().index("physics_s") + 1]) for l in f if "physics_s" in l)
+    return u1 - u0, s1 - s0, physics
 
 
 def main():
     print(f"machine: {os.cpu_count()} cores, load {load()}; {N} runs of the paper campaign, -j{J}, {ROUNDS} rounds")
     over = {name: [] for name, _ in BINS}
+    insitu = {name: [] for name, _ in BINS}
+    user = {name: [] for name, _ in BINS}
+    system = {name: [] for name, _ in BINS}
     for rnd in range(ROUNDS):
         steps = ["physics"] + [name for name, _ in BINS]
         if rnd % 2:
@@ -84,20 +109,35 @@ def main():
                 got[s] = physics_ms()
             else:
                 tl = dict(BINS)[s]
-                start = sweep_cpu(tl, J)
-                total = sweep_cpu(tl, N)
-                got[s] = (1e3 * total / N, 1e3 * (total - start) / (N - J))
+                su, ss, sp = sweep_cpu(tl, J)
+                tu, ts, tp = sweep_cpu(tl, N)
+                k = 1e3 / (N - J)
+                situ = None if sp is None or tp is None else k * ((tu + ts - tp) - (su + ss - sp))
+                got[s] = (1e3 * (tu + ts) / N, k * (tu + ts - su - ss), k * (tu - su), k * (ts - ss), situ,
+                          None if tp is None else 1e3 * tp / N)
         p = got["physics"]
         line.append(f"round {rnd + 1} (load {load()}): physics {p:.3f} ms/run")
         for name, _ in BINS:
-            per_run, beyond_start = got[name]
+            per_run, beyond_start, u, sy, situ, wphys = got[name]
             over[name].append(beyond_start - p)
-            line.append(f"{name}: {per_run:.3f} ms/run, beyond the start {beyond_start:.3f} -> overhead {beyond_start - p:.3f} ms")
+            user[name].append(u)
+            system[name].append(sy)
+            txt = (f"{name}: {per_run:.3f} ms/run, beyond the start {beyond_start:.3f} (user {u:.3f}, sys {sy:.3f}) "
+                   f"-> overhead {beyond_start - p:.3f} ms")
+            if situ is not None:
+                insitu[name].append(situ)
+                txt += f", in situ {situ:.3f} ms (its workers' physics {wphys:.3f} ms/run)"
+            line.append(txt)
         print("; ".join(line), flush=True)
     for name, _ in BINS:
         o = over[name]
         print(f"{name}: overhead a run beyond the physics: median {statistics.median(o):.3f} ms, "
-              f"lowest {min(o):.3f}, highest {max(o):.3f} ({len(o)} rounds)")
+              f"lowest {min(o):.3f}, highest {max(o):.3f} ({len(o)} rounds); "
+              f"user a run median {statistics.median(user[name]):.3f} ms, sys {statistics.median(system[name]):.3f} ms")
+        if insitu[name]:
+            i = insitu[name]
+            print(f"{name}: in situ (against its own workers' physics): median {statistics.median(i):.3f} ms, "
+                  f"lowest {min(i):.3f}, highest {max(i):.3f}")
     print(f"load at the end {load()}")
     shutil.rmtree(TMP, ignore_errors=True)
 

@@ -1,5 +1,6 @@
 #include "reader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -57,15 +58,19 @@ void Reader::fail(const YAML::Node& n, const std::string& path, const std::strin
 
 void Reader::map(const YAML::Node& n, const std::string& path, const std::vector<std::string>& allowed) const {
   if (!n.IsMap()) fail(n, path, (path.empty() ? std::string("scenario") : "'" + path + "'") + " must be a mapping (expected key: value lines)");
-  std::set<std::string> seen;
+  // (A mapping has a few keys: the keys seen are a short list, and a key's dotted
+  // path is built only for a message; a load reads every section through here.)
+  std::vector<std::string> seen;
+  seen.reserve(n.size());
   for (auto it = n.begin(); it != n.end(); ++it) {
     if (!it->first.IsScalar()) fail(it->first, path, "a key must be a plain name");
-    const std::string key = it->first.Scalar();
-    const std::string kp = path.empty() ? key : path + "." + key;
-    if (!seen.insert(key).second) fail(it->first, kp, "duplicate key '" + key + "'" + where(path) + " (expected each key once)");
-    bool ok = false;
-    for (const auto& a : allowed) ok = ok || a == key;
-    if (!ok) fail(it->first, kp, "unknown key '" + key + "'" + where(path) + " (expected one of: " + join(allowed) + ")");
+    const std::string& key = it->first.Scalar();
+    auto kp = [&] { return path.empty() ? key : path + "." + key; };
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      fail(it->first, kp(), "duplicate key '" + key + "'" + where(path) + " (expected each key once)");
+    seen.push_back(key);
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      fail(it->first, kp(), "unknown key '" + key + "'" + where(path) + " (expected one of: " + join(allowed) + ")");
   }
 }
 

@@ -1,7 +1,9 @@
 #include "tractionlab/study/sweep_exec.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -9,7 +11,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -102,14 +106,67 @@ bool send_reply(int fd, unsigned char code, const std::string& payload) {
   return io::write_all(fd, frame.data(), frame.size());
 }
 
+// A worker writes one reply and then waits for its next position: the pipe holds at
+// most this one frame, so a read of up to a buffer's size takes its head and (a
+// run's result is a few hundred bytes) its payload in one system call.
 bool read_reply(int fd, unsigned char& code, std::string& payload) {
-  char head[1 + sizeof(std::uint32_t)];
-  if (!read_all(fd, head, sizeof head)) return false;
-  code = static_cast<unsigned char>(head[0]);
+  constexpr std::size_t kHead = 1 + sizeof(std::uint32_t);
+  char buf[4096];
+  std::size_t got = 0;
+  while (got < kHead) {
+    const ssize_t r = ::read(fd, buf + got, sizeof buf - got);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    got += static_cast<std::size_t>(r);
+  }
+  code = static_cast<unsigned char>(buf[0]);
   std::uint32_t n = 0;
-  std::memcpy(&n, head + 1, sizeof n);
+  std::memcpy(&n, buf + 1, sizeof n);
+  const std::size_t have = std::min<std::size_t>(got - kHead, n);
+  payload.assign(buf + kHead, have);
+  if (have == n) return true;
   payload.resize(n);
-  return n == 0 || read_all(fd, payload.data(), n);
+  return read_all(fd, payload.data() + have, n - have);
+}
+
+// TL_SWEEP_CPU_LOG=FILE (a benchmark's hook: bench/sweep_overhead_paired.py,
+// docs/campaigns.md): each worker appends one line to FILE when it ends, with the CPU
+// time (this process's clock) it spent in the physics of its runs (Simulation, run,
+// studies: what tl_sweep_overhead times as "physics"), in their loads, and its own user
+// and system time (getrusage), so that the sweep's overhead beyond the physics is
+// measured against the physics of the same binary, in the same processes and minute.
+// Unset (the default): nothing is timed or written.
+struct CpuLog {
+  bool on = false;
+  std::size_t checks = 0, runs = 0;
+  double physics_s = 0.0, load_s = 0.0;
+};
+CpuLog& cpu_log() {
+  static CpuLog log;
+  return log;
+}
+double cpu_now() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+void write_cpu_log() {
+  const CpuLog& l = cpu_log();
+  const char* path = std::getenv("TL_SWEEP_CPU_LOG");
+  if (!l.on || !path || !*path) return;
+  rusage ru{};
+  ::getrusage(RUSAGE_SELF, &ru);
+  char line[320];
+  const int n = std::snprintf(line, sizeof line,
+                              "worker %ld checks %zu runs %zu physics_s %.6f load_s %.6f user_s %.6f sys_s %.6f minflt %ld nvcsw %ld nivcsw %ld\n",
+                              static_cast<long>(::getpid()), l.checks, l.runs, l.physics_s, l.load_s,
+                              static_cast<double>(ru.ru_utime.tv_sec) + 1e-6 * static_cast<double>(ru.ru_utime.tv_usec),
+                              static_cast<double>(ru.ru_stime.tv_sec) + 1e-6 * static_cast<double>(ru.ru_stime.tv_usec),
+                              ru.ru_minflt, ru.ru_nvcsw, ru.ru_nivcsw);
+  const int fd = ::open(path, O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0 || n <= 0) return;
+  (void)io::write_all(fd, line, static_cast<std::size_t>(std::min<int>(n, static_cast<int>(sizeof line) - 1)));
+  ::close(fd);
 }
 
 struct WorkerContext {
@@ -184,7 +241,10 @@ std::pair<unsigned char, std::string> run_one(const WorkerContext& c, const RunS
   StoredResult err;
   err.status = "error";
   try {
+    CpuLog& log = cpu_log();
+    const double t0 = log.on ? cpu_now() : 0.0;
     const Scenario sc = load_run(c, run);
+    const double t1 = log.on ? cpu_now() : 0.0;
     RunResult r;
     if (c.csv) {
       r = execute_run(sc, dir.string(), true, run.id);
@@ -192,6 +252,11 @@ std::pair<unsigned char, std::string> run_one(const WorkerContext& c, const RunS
       Simulation sim(sc, nullptr);
       sim.run();
       r = complete_result(sim);
+    }
+    if (log.on) {
+      log.load_s += t1 - t0;
+      log.physics_s += cpu_now() - t1;
+      ++log.runs;
     }
     return {static_cast<unsigned char>(r.status), encode_result(stored_result(r))};
   } catch (const std::exception& e) {
@@ -208,10 +273,15 @@ std::pair<unsigned char, std::string> run_one(const WorkerContext& c, const RunS
 // sweep starts another worker. (A process a run cost ~10 ms of fork, page faults
 // and symbol binding on this machine, ten times the paper scenario's physics.)
 [[noreturn]] void worker_loop(const WorkerContext& c, int in, int out) {
+  cpu_log().on = std::getenv("TL_SWEEP_CPU_LOG") != nullptr;
   for (;;) {
     std::uint64_t word = 0;
-    if (!read_all(in, &word, sizeof word)) ::_exit(0);  // the sweep is done (or gone)
+    if (!read_all(in, &word, sizeof word)) {  // the sweep is done (or gone)
+      write_cpu_log();
+      ::_exit(0);
+    }
     const RunSpec r = c.expansion.at(static_cast<std::size_t>(word & ~kCheckBit));
+    if (word & kCheckBit) ++cpu_log().checks;
     const auto [code, payload] = (word & kCheckBit) ? check_one(c, r) : run_one(c, r);
     std::cout.flush();
     if (!send_reply(out, code, payload)) ::_exit(0);
