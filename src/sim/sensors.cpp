@@ -210,9 +210,17 @@ double SpeedEstimatorState::update(const std::vector<double>& wheels, const std:
     // The pitch with its dynamics: I theta'' + C theta' + K theta = -m h (a + d), i.e.
     // theta'' = wn^2 (-k (a + d) - theta) - 2 zeta wn theta' (static gain k = pitch_gradient),
     // driven by the estimated acceleration; f_x = a - g theta, so a = f_x + g theta.
-    a = ax + 9.81 * pitch_ - b_;
+    // pitch_tilt: the accelerometer's axis pitches with the body, f_x = A cos theta - g sin theta.
+    a = spec_.pitch_tilt ? (ax + 9.81 * std::sin(pitch_)) / std::cos(pitch_) - b_ : ax + 9.81 * pitch_ - b_;
     const double wn = 2.0 * std::numbers::pi * spec_.pitch_frequency;
-    pitch_rate_ += dt * (wn * wn * (-spec_.pitch_gradient * (a + drag) - pitch_) -
+    // pitch_spring_share: the suspension line pitches with the body, so each spring also takes
+    // the component H theta of the horizontal force through its joint (H = F_z A / g): the pitch
+    // stiffens by the factor 1 + k_p share A (A / g + balance), A = -a (docs/sensors.md).
+    const double stiff =
+        spec_.pitch_spring_share > 0.0
+            ? 1.0 + spec_.pitch_gradient * spec_.pitch_spring_share * -a * (-a / 9.81 + spec_.pitch_load_balance)
+            : 1.0;
+    pitch_rate_ += dt * (wn * wn * (-spec_.pitch_gradient * (a + drag) - stiff * pitch_) -
                          2.0 * spec_.pitch_damping * wn * pitch_rate_);
     pitch_ += dt * pitch_rate_;
   } else if (coast) {

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Issue 12's figure over sensor seeds: the reference-speed estimate within 3 % of the true
 # speed above 5 km/h (`vref_max_error`) in full ABS braking with 48-tooth rings and an
-# accelerometer of 0.05 m/s^2 rms, for sensors.seed = 1..8, on the car stops where it holds
-# for every seed (docs/sensors.md, "Robustness to the sensor seed"; the others are listed
-# there as not met). The noise is the only random source; a seed changes the accelerometer's
-# noise, and with it the offset the estimator learns while rolling.
+# accelerometer of 0.05 m/s^2 rms, for sensors.seed = 1..8, on every car stop (dry, wet,
+# snow x adaptive_smc, rule_based, bang_bang), and within 1 % in steady braking
+# (docs/sensors.md, "Robustness to the sensor seed"). The noise is the only random source; a
+# seed changes the accelerometer's noise, and with it the offset the estimator fits while rolling.
 #   seed_robustness.sh TRACTIONLAB SOURCE_DIR WORK_DIR
 set -u
 TL=$1
@@ -37,16 +37,23 @@ check() {  # label scenario seed bound extra-args...
   echo "over $label seed $seed: vref_max_error $e >= $bound"
   return 1
 }
-for scn in car-dry-adaptive-smc car-dry-bang-bang car-dry-rule-based car-wet-adaptive-smc; do
+for scn in car-dry-adaptive-smc car-dry-bang-bang car-dry-rule-based car-wet-adaptive-smc car-wet-bang-bang \
+           car-wet-rule-based car-snow-adaptive-smc car-snow-bang-bang car-snow-rule-based; do
   for seed in 1 2 3 4 5 6 7 8; do
     check "$scn" "$scn" "$seed" 0.03 || fail=1
   done
 done
-# The check can fail: the snow bang_bang stop with seed 2 is over 3 % (5.29 %: the offset
-# learned in the 2 s of rolling is 0.0015 m/s^2 high from the noise, and the pitch gain
-# 4 % low on snow; docs/sensors.md). If it came under, the measurement above measures nothing.
-if check control-snow-bang-bang car-snow-bang-bang 2 0.03; then
-  echo "FAIL: the control run (snow bang_bang, seed 2) is under 3 %: see docs/sensors.md"
+for seed in 1 2 3 4 5 6 7 8; do
+  check car-steady-braking car-steady-braking "$seed" 0.01 || fail=1
+done
+# The check can fail: the snow bang_bang stop with seed 2 and est3's estimator (the pitch model
+# without the weight's moment, the suspension line and the tilt; the offset from the 1 Hz loop, no
+# rolling slip) is over 3 % (5.29 %, docs/sensors.md). If it came under, the check measures nothing.
+if check control-snow-bang-bang car-snow-bang-bang 2 0.03 --set sensors.estimator.pitch_gradient=4.8e-3 \
+  --set sensors.estimator.pitch_frequency=1.35 --set sensors.estimator.pitch_damping=0.36 \
+  --set sensors.estimator.pitch_spring_share=0 --set sensors.estimator.pitch_tilt=false \
+  --set sensors.estimator.roll_slip=0 --set sensors.estimator.roll_fit=0; then
+  echo "FAIL: the control run (snow bang_bang, seed 2, est3's estimator) is under 3 %: see docs/sensors.md"
   fail=1
 fi
 exit $fail

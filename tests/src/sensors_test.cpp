@@ -488,6 +488,69 @@ TEST(SpeedEstimator, PitchModelFollowsTheSecondOrderPitchAndReadsTheTrueDecelera
   EXPECT_NEAR(st.value(), 20.0 - 5.0 * dt, 1e-12);
 }
 
+TEST(SpeedEstimator, PitchModelWithTheSuspensionLineAndTheTiltedAccelerometer) {
+  // pitch_spring_share s, pitch_load_balance e: the springs slide along the body's z axis, which
+  // pitches by theta, so each also takes H theta of the horizontal force through its joint; the
+  // pitch stiffens by 1 + k s A (A / g + e), A = -a (docs/sensors.md, "The pitch model, derived"):
+  //   theta'' = wn^2 (-k (a + d) - (1 + k s A (A / g + e)) theta) - 2 zeta wn theta'.
+  // pitch_tilt: the accelerometer's axis pitches with the body, f = a cos theta - g sin theta.
+  // Fed that f, the estimator's pitch is this plant's and its acceleration the true one.
+  EstimatorSpec e;
+  e.pitch_gradient = 4.98e-3;
+  e.pitch_frequency = 1.32;
+  e.pitch_damping = 0.37;
+  e.coast_rolling = 0.0553;
+  e.coast_drag = 3.03e-4;
+  e.pitch_spring_share = 0.906;
+  e.pitch_load_balance = 0.273;
+  e.pitch_tilt = true;
+  const double dt = 1e-3, g = 9.81, wn = 2.0 * std::numbers::pi * 1.32;
+  SpeedEstimatorState est(e);
+  double v = 25.0, th = 0.0, thd = 0.0;
+  est.update({v}, {0.0}, 0.0, false, false, false, dt);
+  double worst = 0.0;
+  for (int k = 0; k < 4000; ++k) {
+    const double a = k < 200 ? -8.8 * k / 200.0 : -8.8;  // a 0.2 s ramp to 0.9 g
+    const double f = a * std::cos(th) - g * std::sin(th);
+    const double d = e.coast_rolling + e.coast_drag * est.value() * est.value();
+    const double stiff = 1.0 + e.pitch_gradient * e.pitch_spring_share * -a * (-a / g + e.pitch_load_balance);
+    thd += dt * (wn * wn * (-e.pitch_gradient * (a + d) - stiff * th) - 2.0 * e.pitch_damping * wn * thd);
+    th += dt * thd;
+    v += a * dt;
+    const double before = est.value();
+    est.update({0.85 * v}, {0.0}, f, true, false, true, dt);
+    worst = std::max(worst, std::abs((est.value() - before) / dt - a));
+    EXPECT_NEAR(est.pitch(), th, 1e-12) << k;
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_NEAR(est.value(), v, 1e-8);
+  // Settled at 0.9 g: the static pitch k (A - d) / (1 + k s A (A / g + e)), A = 8.8: the
+  // stiffening is 4.98e-3 x 0.906 x 8.8 x (0.897 + 0.273) = 4.65 %, the pitch 4.76e-3 rad per m/s^2.
+  const double d = e.coast_rolling + e.coast_drag * v * v;
+  const double q = 4.98e-3 * 0.906 * 8.8 * (8.8 / 9.81 + 0.273);
+  EXPECT_NEAR(q, 0.0465, 5e-4);
+  EXPECT_NEAR(est.pitch(), 4.98e-3 * (8.8 - d) / (1.0 + q), 2e-6);
+  // Without the two terms the same accelerometer reads light: the estimate runs high.
+  EstimatorSpec off = e;
+  off.pitch_spring_share = 0.0;
+  off.pitch_tilt = false;
+  SpeedEstimatorState plain(off);
+  plain.update({25.0}, {0.0}, 0.0, false, false, false, dt);
+  th = thd = 0.0;
+  v = 25.0;
+  for (int k = 0; k < 2000; ++k) {
+    const double a = k < 200 ? -8.8 * k / 200.0 : -8.8;
+    const double f = a * std::cos(th) - g * std::sin(th);
+    const double dd = e.coast_rolling + e.coast_drag * plain.value() * plain.value();
+    const double stiff = 1.0 + e.pitch_gradient * e.pitch_spring_share * -a * (-a / g + e.pitch_load_balance);
+    thd += dt * (wn * wn * (-e.pitch_gradient * (a + dd) - stiff * th) - 2.0 * e.pitch_damping * wn * thd);
+    th += dt * thd;
+    v += a * dt;
+    plain.update({0.85 * v}, {0.0}, f, true, false, true, dt);
+  }
+  EXPECT_GT(plain.value() - v, 0.02);  // about (g k q / (1 + q) + A theta^2 / 2) t: tens of mm/s in 2 s
+}
+
 TEST(SpeedEstimator, ConfirmationLastsTheTravelAtLowSpeed) {
   // confirm_travel 0.3 m at 2 m/s: 150 ms, longer than confirm (20 ms); at 20 m/s 15 ms, so
   // confirm's 20 ms holds.

@@ -82,6 +82,9 @@ struct EstimatorSpec {
   double coast_drag = 0.0;        ///< fusion: the same, per speed squared (drag at the centre of mass), 1/m
   double roll_slip = 0.0;   ///< fusion: the tires' slip rolling freely (rolling resistance on the slip stiffness), 1
   double roll_fit = 0.0;    ///< fusion: window of the least-squares fit of the offset while rolling freely, s (0: the loop's)
+  double pitch_spring_share = 0.0;  ///< fusion, pitch model: the springs' share k / k_spring of a corner's vertical compliance, 1 (0: no suspension-line term)
+  double pitch_load_balance = 0.0;  ///< fusion, pitch model: (b - a) / (2 h), the static front-rear load difference's lever, 1
+  bool pitch_tilt = false;          ///< fusion, pitch model: the accelerometer's axis tilts with the pitch: a = (f_x + g sin theta) / cos theta
 };
 
 template <class V>
@@ -105,6 +108,9 @@ void describe(V& v, EstimatorSpec& e) {
   v.nonneg("coast_drag", e.coast_drag, "1/m", "fusion: the same per speed squared (the drag c_air / m at the centre of mass, the rolling resistance's c2 g r / h)");
   v.closed("roll_slip", e.roll_slip, 0.0, 0.05, "1", "fusion: the fastest wheel's slip rolling freely (the rolling resistance on the tire's slip stiffness); while rolling the estimate follows w / (1 - roll_slip)");
   v.nonneg("roll_fit", e.roll_fit, "s", "fusion: the accelerometer's offset and the speed at the pedal from a least-squares line through the last roll_fit seconds of rolling freely (wheels minus the integrated accelerometer), not the loop's running value (0: the loop's)");
+  v.closed("pitch_spring_share", e.pitch_spring_share, 0.0, 1.0, "1", "fusion, with pitch_frequency: the springs' share k / k_spring of a corner's vertical compliance; the suspension line pitches with the body and takes the brake force's component H theta, which stiffens the pitch by pitch_gradient pitch_spring_share A (A / g + pitch_load_balance) (0: left out)");
+  v.closed("pitch_load_balance", e.pitch_load_balance, -1.0, 1.0, "1", "fusion, with pitch_spring_share: (b - a) / (2 h), the CG's distances to the front and rear axles and its height");
+  v.flag("pitch_tilt", e.pitch_tilt, "fusion, with pitch_frequency: the accelerometer's axis pitches with the body, a = (f_x + g sin theta) / cos theta (off: a = f_x + g theta)");
 }
 
 struct SensorSpec {
