@@ -506,10 +506,10 @@ TEST(SpeedEstimator, PitchModelWithTheSuspensionLineAndTheTiltedAccelerometer) {
   e.pitch_tilt = true;
   const double dt = 1e-3, g = 9.81, wn = 2.0 * std::numbers::pi * 1.32;
   SpeedEstimatorState est(e);
-  double v = 25.0, th = 0.0, thd = 0.0;
+  double v = 40.0, th = 0.0, thd = 0.0;  // 40 m/s: still 10 m/s after the 3.5 s at 0.9 g
   est.update({v}, {0.0}, 0.0, false, false, false, dt);
   double worst = 0.0;
-  for (int k = 0; k < 4000; ++k) {
+  for (int k = 0; k < 3500; ++k) {
     const double a = k < 200 ? -8.8 * k / 200.0 : -8.8;  // a 0.2 s ramp to 0.9 g
     const double f = a * std::cos(th) - g * std::sin(th);
     const double d = e.coast_rolling + e.coast_drag * est.value() * est.value();
@@ -525,11 +525,13 @@ TEST(SpeedEstimator, PitchModelWithTheSuspensionLineAndTheTiltedAccelerometer) {
   EXPECT_LT(worst, 1e-9);
   EXPECT_NEAR(est.value(), v, 1e-8);
   // Settled at 0.9 g: the static pitch k (A - d) / (1 + k s A (A / g + e)), A = 8.8: the
-  // stiffening is 4.98e-3 x 0.906 x 8.8 x (0.897 + 0.273) = 4.65 %, the pitch 4.76e-3 rad per m/s^2.
+  // stiffening is 4.98e-3 x 0.906 x 8.8 x (0.897 + 0.273) = 4.65 %, the pitch 4.76e-3 rad per m/s^2
+  // (within 5e-5 rad: d = coast_drag v^2 falls as the car slows and the pitch lags it; the
+  // stiffening itself is 1.9e-3 rad).
   const double d = e.coast_rolling + e.coast_drag * v * v;
   const double q = 4.98e-3 * 0.906 * 8.8 * (8.8 / 9.81 + 0.273);
   EXPECT_NEAR(q, 0.0465, 5e-4);
-  EXPECT_NEAR(est.pitch(), 4.98e-3 * (8.8 - d) / (1.0 + q), 2e-6);
+  EXPECT_NEAR(est.pitch(), 4.98e-3 * (8.8 - d) / (1.0 + q), 5e-5);
   // Without the two terms the same accelerometer reads light: the estimate runs high.
   EstimatorSpec off = e;
   off.pitch_spring_share = 0.0;
