@@ -19,7 +19,12 @@ WheelCommand BangBang::update(const WheelMeasurement& m, double dt) {
   out.drive_torque = m.drive_demand;
   const double cap = std::clamp(m.brake_demand, 0.0, p_.max_brake_torque);  // min(T_driver, T_max)
   const double vstar = std::max(m.v, m.wheel_speed);
-  const bool active = m.brake_demand > p_.min_demand && vstar >= p_.min_speed;
+  bool active = m.brake_demand > p_.min_demand && vstar >= p_.min_speed;
+  if (p_.latch_hand_back) {
+    if (m.brake_demand <= p_.min_demand) st_.handed_back = false;
+    else if (vstar < p_.min_speed && st_.active) st_.handed_back = true;
+    if (st_.handed_back) active = false;
+  }
   st_.active = active;
   if (!active) {
     // Valves at rest: the driver's torque passes through and the state follows it.
@@ -29,14 +34,18 @@ WheelCommand BangBang::update(const WheelMeasurement& m, double dt) {
     return out;
   }
 
-  const double s = (m.v - m.wheel_speed) / vstar;  // eq. (6), measured
-  const double cmd = sign(p_.slip_ref - s);         // relay: build below s_ref, release above
+  double s = (m.v - m.wheel_speed) / vstar;  // eq. (6), measured
+  if (p_.speed_error) s += *p_.speed_error / vstar;  // the estimate's error band
+  double cmd = sign(p_.slip_ref - s);               // relay: build below s_ref, release above
+  if (p_.hold_band && std::abs(p_.slip_ref - s) <= *p_.hold_band) cmd = 0.0;  // hold inside the band
+  double rate = p_.torque_rate;
+  if (p_.rate_speed && vstar < *p_.rate_speed) rate *= (vstar / *p_.rate_speed) * (vstar / *p_.rate_speed);
   // Lag and torque advanced exactly over dt for the command held: c relaxes to cmd
   // with time constant tau, and T integrates R c (its exact integral over the step).
   const double a = 1.0 - std::exp(-dt / p_.hydraulic_lag);
   const double c0 = st_.valve;
   st_.valve = c0 + a * (cmd - c0);
-  st_.torque += p_.torque_rate * (cmd * dt - (cmd - c0) * p_.hydraulic_lag * a);
+  st_.torque += rate * (cmd * dt - (cmd - c0) * p_.hydraulic_lag * a);
   st_.torque = std::clamp(st_.torque, 0.0, cap);
 
   out.brake_torque = st_.torque;

@@ -28,8 +28,26 @@ void RuleBasedAbs::regulating(WheelCommand& out, double cap) const {
 WheelCommand RuleBasedAbs::update(const WheelMeasurement& m, double dt) {
   // The wheel acceleration from successive samples, kept up to date while inactive
   // so that it is valid on the first regulating tick.
+  if (p_.tooth_length) {
+    st_.since_change += dt;
+    if (!st_.has_prev) {
+      st_.edge_speed = m.wheel_speed;
+      st_.since_change = 0.0;
+    } else if (m.wheel_speed != st_.edge_speed) {
+      // A new reading of a period-timed ring: the mean speed over the last tooth interval,
+      // exact at its middle; the last one's middle lies (P_k + P_{k-1}) / 2 earlier, P = travel / w.
+      // A change sooner than half the new period is no edge (the ring's missing-edge bound
+      // lowering the reading, or a dropout): then over the time since the last change.
+      const double w0 = st_.edge_speed, w1 = m.wheel_speed, L = *p_.tooth_length;
+      const bool edge = w0 > 0.0 && w1 > 0.0 && st_.since_change >= 0.5 * L / w1;
+      const double span = edge ? 0.5 * (L / w1 + L / w0) : st_.since_change;
+      st_.edge_accel = span > 0.0 ? (w1 - w0) / span : 0.0;
+      st_.edge_speed = w1;
+      st_.since_change = 0.0;
+    }
+  }
   if (st_.has_prev && dt > 0.0) {
-    const double raw = (m.wheel_speed - st_.prev_wheel_speed) / dt;
+    const double raw = p_.tooth_length ? st_.edge_accel : (m.wheel_speed - st_.prev_wheel_speed) / dt;
     const double k = p_.accel_filter_time > 0.0 ? 1.0 - std::exp(-dt / p_.accel_filter_time) : 1.0;
     st_.wheel_accel += k * (raw - st_.wheel_accel);
   }
@@ -40,7 +58,12 @@ WheelCommand RuleBasedAbs::update(const WheelMeasurement& m, double dt) {
   out.drive_torque = m.drive_demand;
   const double cap = std::clamp(m.brake_demand, 0.0, p_.max_brake_torque);  // min(T_driver, T_max)
   const double vstar = std::max(m.v, m.wheel_speed);
-  const bool active = m.brake_demand > p_.min_demand && vstar >= p_.min_speed;
+  bool active = m.brake_demand > p_.min_demand && vstar >= p_.min_speed;
+  if (p_.latch_hand_back) {
+    if (m.brake_demand <= p_.min_demand) st_.handed_back = false;
+    else if (vstar < p_.min_speed && st_.active) st_.handed_back = true;
+    if (st_.handed_back) active = false;
+  }
   if (!active) {
     // Valves at rest: the driver's torque passes through; the next regulation starts at phase 1.
     st_.active = false;
@@ -54,14 +77,17 @@ WheelCommand RuleBasedAbs::update(const WheelMeasurement& m, double dt) {
   st_.active = true;
 
   const double aw = st_.wheel_accel;
-  const double s = (m.v - m.wheel_speed) / vstar;  // eq. (6), measured
+  double s = (m.v - m.wheel_speed) / vstar;  // eq. (6), measured
+  if (p_.speed_error) s += *p_.speed_error / vstar;  // the estimate's error band
   const bool decel = aw < -p_.decel_threshold;      // the -a signal
   const bool accel = aw > p_.accel_threshold;       // the +a signal
   const bool accel_high = aw > p_.accel_threshold_high;  // the +A signal
   const bool slipping = s > p_.slip_threshold;
+  const bool deep = p_.release_slip && s > *p_.release_slip;  // release at once, and keep releasing
   const double t = st_.time_in_phase + 1e-12;  // time already spent in the phase (rounding-proof)
 
   using P = AbsCyclePhase;
+  const P before = st_.phase;
   switch (st_.phase) {
     case P::Build:  // 1
       if (slipping) enter(P::Release);
@@ -72,7 +98,7 @@ WheelCommand RuleBasedAbs::update(const WheelMeasurement& m, double dt) {
       else if (!decel) enter(P::SlowBuild);
       break;
     case P::Release:  // 3 (8)
-      if (!decel && t >= p_.min_release_time) enter(P::HoldLow);
+      if (!decel && !deep && t >= p_.min_release_time) enter(P::HoldLow);
       break;
     case P::HoldLow:  // 4
       if (accel_high) enter(P::BuildAccel);
@@ -91,14 +117,25 @@ WheelCommand RuleBasedAbs::update(const WheelMeasurement& m, double dt) {
       if (decel || slipping) enter(P::Release);  // 8
       break;
   }
+  if (deep && st_.phase != P::Release) enter(P::Release);
 
   if (p_.valves) {
     // Native valve states (a hydraulic modulator): the phases are what the valves do;
     // phase 7's stepped build is a train of build pulses and holds.
+    if (st_.phase == P::Release && before != P::Release) st_.release_pressure = m.brake_pressure;
     Valve valve = Valve::Hold;
+    // build_limit: after a release, the fast build stops short of the pressure that released it.
+    const bool limited = p_.build_limit && st_.cycles > 0 && m.brake_pressure >= *p_.build_limit * st_.release_pressure;
     switch (st_.phase) {
       case P::Build:
-      case P::BuildAccel: valve = Valve::Build; break;
+      case P::BuildAccel:
+        if (limited) {
+          const double tau = std::fmod(st_.time_in_phase + 1e-9, p_.pulse_build_time + p_.pulse_hold_time);
+          valve = tau < p_.pulse_build_time ? Valve::Build : Valve::Hold;
+        } else {
+          valve = Valve::Build;
+        }
+        break;
       case P::Release: valve = Valve::Dump; break;
       case P::HoldDecel:
       case P::HoldLow:

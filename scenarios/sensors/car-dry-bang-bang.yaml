@@ -12,7 +12,11 @@ driver:
   # (with 0.5 s it learns the tires' settling slip instead, docs/sensors.md); full pedal in 0.2 s.
   brake_pedal: [[0, 0], [2.0, 0], [2.2, 1.0]]   # locks every wheel without ABS
   steering: {mode: hold_heading}
-controller: {type: bang_bang, slip_ref: 0.12, min_speed: 2.0, delay: 0.002}
+# hydraulic_lag 3 ms, the valves' switching time (docs/brakes.md: valve_delay, "a few ms"), not the
+# Simulink example's 10 ms: with real sensing the ring's edge period and the ECU's 2 ms already add to
+# the relay's loop delay, and a 10 ms lag on top released too late (wet: 96.4-96.6 m, seeds 1-4;
+# with 3 ms 88.9-89.4 m; docs/brakes.md, "The baselines through real sensing").
+controller: {type: bang_bang, slip_ref: 0.12, min_speed: 2.0, delay: 0.002, hydraulic_lag: 0.003}
 sensors:
   seed: 1
   wheel: {teeth: 48, method: period, timer: 1.0e-6, min_speed: 0.8}

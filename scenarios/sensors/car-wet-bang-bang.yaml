@@ -12,7 +12,11 @@ driver:
   # (with 0.5 s it learns the tires' settling slip instead, docs/sensors.md); full pedal in 0.2 s.
   brake_pedal: [[0, 0], [2.0, 0], [2.2, 1.0]]   # locks every wheel without ABS
   steering: {mode: hold_heading}
-controller: {type: bang_bang, slip_ref: 0.12, min_speed: 2.0, delay: 0.002}
+# hydraulic_lag 3 ms, the valves' switching time (docs/brakes.md: valve_delay, "a few ms"), not the
+# Simulink example's 10 ms: with real sensing the ring's edge period and the ECU's 2 ms already add to
+# the relay's loop delay, and a 10 ms lag on top released too late (wet: 96.4-96.6 m, seeds 1-4;
+# with 3 ms 88.9-89.4 m; docs/brakes.md, "The baselines through real sensing").
+controller: {type: bang_bang, slip_ref: 0.12, min_speed: 2.0, delay: 0.002, hydraulic_lag: 0.003}
 sensors:
   seed: 1
   wheel: {teeth: 48, method: period, timer: 1.0e-6, min_speed: 0.8}
@@ -38,9 +42,8 @@ expect:
   # No stop beats the friction: s >= 27.11^2 / (2 (0.5 g + 0.3)) = 27.11^2 / (2 x 5.205) = 70.6 m.
   # ABS with real sensing must not be worse than locking every wheel (the preset's
   # locked F(1) = 0.80 of the peak, drag left out): s <= 27.11^2 / (2 x 0.80 x 0.5 g) + 2.7 m (the ramp) = 96.4 m.
-  # NOT MET: bang_bang with real sensing stops in 96.63 m (est3; 96.46 m before), 0.23 m past the locked-wheel
-  # bound (it is 90.6 m with ideal sensing). A known failure (issue 12): CTest passes this
-  # scenario only while exactly this bound fails (TL_KNOWN_FAILURES in CMakeLists.txt).
+  # Met since the law's lag is the valves' 3 ms (above): 89.35 m, seeds 2-4 88.87-89.30 m (with the
+  # Simulink's 10 ms it was 96.63 m, a known failure of issue 12).
   stopping_distance_m: {min: 70.6, max: 96.4}
   # The driver holds the heading on a uniform road: nothing turns the car.
   heading_change_rad: {max: 0.02}

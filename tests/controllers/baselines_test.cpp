@@ -373,5 +373,110 @@ TEST(BaselinesClosedLoop, NeitherLocksTheWheelOnMu08From20ms) {
   EXPECT_LT(q.distance_to_3, locked.distance_to_3);
 }
 
+// ------------------------------------------- through a real signal chain (docs/brakes.md)
+
+TEST(RuleBasedAbs, ToothLengthDerivativeIsExactForAPeriodReadingAtConstantDeceleration) {
+  // A period-timed ring, exact timer: each edge (every L of travel) gives the mean speed
+  // over its tooth interval, L / P_k, held until the next edge; at constant deceleration a
+  // that mean is the speed at the interval's middle, and the middles of two successive
+  // intervals lie (P_k + P_{k-1}) / 2 apart, so the law's derivative is exactly -a.
+  const double L = 0.0406, w0 = 20.0, a = 30.0;
+  RuleBasedAbsParams p;
+  p.tooth_length = L;
+  RuleBasedAbs c(p);
+  auto travel = [&](double t) { return w0 * t - 0.5 * a * t * t; };
+  auto edge_time = [&](int k) { return (w0 - std::sqrt(w0 * w0 - 2.0 * a * k * L)) / a; };  // travel = k L
+  int k = 0;
+  double reading = w0, t_prev = 0.0;
+  int checked = 0;
+  for (int n = 1; n <= 300; ++n) {
+    const double t = n * kDt;
+    bool fresh = false;
+    while (travel(t) >= (k + 1) * L) {
+      ++k;
+      const double te = edge_time(k);
+      reading = L / (te - t_prev);
+      t_prev = te;
+      fresh = true;
+    }
+    c.update(WheelMeasurement{t, w0, reading, 0.0, 0.0}, kDt);  // inactive: a_w is kept up to date
+    if (fresh && k >= 3) {
+      EXPECT_NEAR(c.state().wheel_accel, -a, 1e-6) << "t = " << t;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(RuleBasedAbs, ReleaseSlipKeepsReleasingWhileTheSlipStaysAboveIt) {
+  // A steady wheel (a_w = 0) at slip 0.5: the cycle releases (s > lambda) and, without the
+  // key, ends the release after min_release_time (the deceleration has gone) and holds
+  // for hold_time (20 ms) before it releases again; with
+  // release_slip 0.3 the release lasts.
+  for (bool key : {false, true}) {
+    RuleBasedAbsParams p;
+    if (key) p.release_slip = 0.3;
+    RuleBasedAbs c(p);
+    for (int n = 0; n < 20; ++n) c.update(at_slip(20.0, 0.5, 3000.0, n * kDt), kDt);
+    EXPECT_EQ(c.state().phase == AbsCyclePhase::Release, key);
+  }
+}
+
+TEST(Baselines, LatchHandBackStaysOffUntilTheDemandIsReleased) {
+  // Below min_speed the law lets go; a (stale) reading back above min_speed re-engages it
+  // without the latch, not with it; releasing the pedal re-arms it.
+  for (bool latch : {false, true}) {
+    BangBangParams pb;
+    pb.latch_hand_back = latch;
+    RuleBasedAbsParams pr;
+    pr.latch_hand_back = latch;
+    BangBang b(pb);
+    RuleBasedAbs r(pr);
+    const WheelMeasurement fast = at_slip(5.0, 0.1, 3000.0), slow = at_slip(0.5, 0.1, 3000.0), off = at_slip(5.0, 0.1, 0.0);
+    EXPECT_EQ(b.update(fast, kDt).phase, Phase::Braking);
+    EXPECT_EQ(r.update(fast, kDt).phase, Phase::Braking);
+    EXPECT_EQ(b.update(slow, kDt).phase, Phase::Inactive);
+    EXPECT_EQ(r.update(slow, kDt).phase, Phase::Inactive);
+    const Phase want = latch ? Phase::Inactive : Phase::Braking;
+    EXPECT_EQ(b.update(fast, kDt).phase, want);
+    EXPECT_EQ(r.update(fast, kDt).phase, want);
+    EXPECT_EQ(b.update(off, kDt).phase, Phase::Inactive);
+    EXPECT_EQ(r.update(off, kDt).phase, Phase::Inactive);
+    EXPECT_EQ(b.update(fast, kDt).phase, Phase::Braking);
+    EXPECT_EQ(r.update(fast, kDt).phase, Phase::Braking);
+  }
+}
+
+TEST(BangBang, SpeedErrorReadsTheSlipAsSPlusEOverV) {
+  // Slip 0.15 at 2 m/s under s_ref 0.2 builds; with e = 0.2 m/s it reads 0.25 and releases.
+  for (bool key : {false, true}) {
+    BangBangParams p;
+    if (key) p.speed_error = 0.2;
+    BangBang c(p);
+    c.update(at_slip(2.0, 0.15, 0.0), kDt);  // inactive: T follows the demand (0)
+    for (int n = 0; n < 5; ++n) c.update(at_slip(2.0, 0.15, 3000.0), kDt);
+    if (key) EXPECT_LT(c.state().valve, 0.0);
+    else EXPECT_GT(c.state().valve, 0.0);
+  }
+}
+
+TEST(BangBang, HoldBandHoldsInsideAndRateSpeedSchedulesR) {
+  BangBangParams p;
+  p.hold_band = 0.05;
+  p.rate_speed = 10.0;
+  BangBang c(p);
+  c.update(at_slip(5.0, 0.18, 0.0), kDt);
+  for (int n = 0; n < 50; ++n) c.update(at_slip(5.0, 0.18, 3000.0), kDt);  // |s - s_ref| = 0.02 <= h
+  EXPECT_EQ(c.state().valve, 0.0);
+  EXPECT_EQ(c.state().torque, 0.0);
+  // Below the band: build at R (5 / 10)^2 = R / 4 (the lag's exact step, as above).
+  BangBang d(p);
+  d.update(at_slip(5.0, 0.05, 0.0), kDt);
+  const int n = 200;
+  for (int k = 0; k < n; ++k) d.update(at_slip(5.0, 0.05, 3000.0), kDt);
+  const double t = n * kDt, tau = p.hydraulic_lag;
+  EXPECT_NEAR(d.state().torque, 0.25 * p.torque_rate * (t - tau * (1.0 - std::exp(-t / tau))), 1e-6);
+}
+
 }  // namespace
 }  // namespace tl::ctrl

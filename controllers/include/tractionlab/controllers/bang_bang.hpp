@@ -20,6 +20,8 @@
 // the first braking tick the torque builds at R c, not as a step to the demand.
 #pragma once
 
+#include <optional>
+
 #include "tractionlab/controllers/controller.hpp"
 
 namespace tl::ctrl {
@@ -31,6 +33,20 @@ struct BangBangParams {
   double max_brake_torque = 5000.0;  ///< T_max, N m
   double min_demand = 1.0;           ///< regulates only while the brake demand exceeds this, N m
   double min_speed = 1.0;            ///< and v* = max(v, r w) is at least this, m/s
+  // Through a real signal chain (docs/brakes.md, "The baselines through real sensing");
+  // unset by default, and then the law is exactly as above.
+  /// Half-width h of a hold band, 1: c_cmd = +1 below s_ref - h, -1 above s_ref + h, 0 (hold)
+  /// inside; unset: the two-level relay.
+  std::optional<double> hold_band;
+  /// Speed v_R below which R is scheduled as R (v* / v_R)^2, m/s: the slip's response to a
+  /// torque grows as 1 / v and the ring's edge period as 1 / v; unset: R at every speed.
+  std::optional<double> rate_speed;  /// Once v* falls below min_speed during a brake application the law stays off until the
+  /// demand is released (production ABS hands back for the rest of the stop: a stale wheel
+  /// reading above min_speed would otherwise re-engage it); false: v* decides every tick.
+  bool latch_hand_back = false;
+  /// The reference speed's error band e, m/s: the slip is read as s + e / v* (an estimate e low
+  /// under-reads the slip by about e / v, which grows at low speed); unset: s.
+  std::optional<double> speed_error;
 };
 
 /// The scenario keys of this law (controller.type: bang_bang), for the loader, the
@@ -40,12 +56,17 @@ template <class V>
 void describe(V& v, BangBangParams& p) {
   v.positive("hydraulic_lag", p.hydraulic_lag, "s", "tau: first-order lag of the valve command (the Simulink example: 0.01)");
   v.positive("torque_rate", p.torque_rate, "N m/s", "R: brake-torque rate at full valve command");
+  v.open("hold_band", p.hold_band, 0.0, 1.0, "1", "h: hold (c_cmd = 0) while |s - s_ref| <= h; unset: a two-level relay");
+  v.positive("rate_speed", p.rate_speed, "m/s", "v_R: below it R is scheduled as R (v* / v_R)^2; unset: R at every speed");
+  v.flag("latch_hand_back", p.latch_hand_back, "below min_speed the law stays off until the brake demand is released");
+  v.positive("speed_error", p.speed_error, "m/s", "the reference speed's error band e: the law reads the slip as s + e / v*; unset: s");
 }
 
 /// The evolving state, apart from the parameters.
 struct BangBangState {
   double valve = 0.0;   ///< c, lagged valve command, 1, in [-1, 1] (+1 build, -1 release)
   double torque = 0.0;  ///< T, the brake torque the valve lets through, N m
+  bool handed_back = false;  ///< latch_hand_back: fell below min_speed in this brake application
   bool active = false;  ///< regulating on the last tick
 };
 

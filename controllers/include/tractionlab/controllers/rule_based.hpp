@@ -50,6 +50,8 @@
 // times it on mu 0.2 to 1.0, slip peaking near 0.16).
 #pragma once
 
+#include <optional>
+
 #include "tractionlab/controllers/controller.hpp"
 
 namespace tl::ctrl {
@@ -74,6 +76,25 @@ struct RuleBasedAbsParams {
   double brake_gain = 0.0;              ///< K of this wheel, N m/Pa, for the reported torque K p (set from the brakes)
   double pulse_build_time = 0.001;      ///< valves: phase 7 build pulse, s
   double pulse_hold_time = 0.005;       ///< valves: phase 7 hold between pulses, s
+  // Through a real signal chain (docs/brakes.md, "The baselines through real sensing"); each
+  // unset by default, and then the law is exactly as above.
+  /// Wheel travel per sensor edge, 2 pi r / teeth, m: a_w is the derivative over the ring's
+  /// edge period, (w_k - w_{k-1}) / ((P_k + P_{k-1}) / 2) with P = travel / w, taken when the
+  /// (period-timed, unfiltered) reading changes and held between changes; unset: per tick.
+  std::optional<double> tooth_length;
+  /// A sensed slip above this releases at once from any phase, and a release lasts while it
+  /// stays above, 1 (> lambda); unset: only the cycle's rules.
+  std::optional<double> release_slip;
+  /// After the first release of a regulation, phases 1 and 5 build at full rate only below
+  /// this fraction of the wheel-cylinder pressure at which the last release began, then in
+  /// phase 7's pulses (valves only), 1; unset: full rate while the phase lasts.
+  std::optional<double> build_limit;  /// Once v* falls below min_speed during a brake application the law stays off until the
+  /// demand is released (production ABS hands back for the rest of the stop: a stale wheel
+  /// reading above min_speed would otherwise re-engage it); false: v* decides every tick.
+  bool latch_hand_back = false;
+  /// The reference speed's error band e, m/s: the slip is read as s + e / v* (an estimate e low
+  /// under-reads the slip by about e / v, which grows at low speed); unset: s.
+  std::optional<double> speed_error;
 };
 
 /// The scenario keys of this law (controller.type: rule_based); see bang_bang.hpp.
@@ -87,6 +108,14 @@ void describe(V& v, RuleBasedAbsParams& p) {
   v.positive("release_rate", p.release_rate, "N m/s", "brake-torque release rate, phase 3");
   v.positive("pulse_build_time", p.pulse_build_time, "s", "brakes.actuator hydraulic: phase 7 build pulse of the inlet valve");
   v.positive("pulse_hold_time", p.pulse_hold_time, "s", "brakes.actuator hydraulic: phase 7 hold between build pulses");
+  v.positive("tooth_length", p.tooth_length, "m",
+             "wheel travel per sensor edge (2 pi r / teeth): a_w over the ring's edge period, at each change of the reading; unset: per tick");
+  v.open("release_slip", p.release_slip, 0.0, 1.0, "1",
+             "a sensed slip above it releases at once, and a release lasts while it stays above; unset: none");
+  v.open("build_limit", p.build_limit, 0.0, 1.0, "1",
+             "hydraulic: phases 1 and 5 build fast only below this fraction of the pressure of the last release; unset: none");
+  v.flag("latch_hand_back", p.latch_hand_back, "below min_speed the law stays off until the brake demand is released");
+  v.positive("speed_error", p.speed_error, "m/s", "the reference speed's error band e: the law reads the slip as s + e / v*; unset: s");
   // A cross-field rule: blames the first of its keys the section gives (at that key).
   v.rule({"accel_threshold_high", "accel_threshold"}, true, [&] { return p.accel_threshold_high > p.accel_threshold; },
          "'{P}.accel_threshold_high' (+A) must exceed accel_threshold (+a)");
@@ -103,6 +132,11 @@ struct RuleBasedAbsState {
   double wheel_accel = 0.0;    ///< a_w as used on the last tick (filtered), m/s^2
   double prev_wheel_speed = 0.0;  ///< r w of the last tick, m/s
   bool has_prev = false;       ///< a previous sample exists
+  double edge_speed = 0.0;     ///< tooth_length: the reading at its last change, m/s
+  double edge_accel = 0.0;     ///< tooth_length: a_w over the last edge period (before the filter), m/s^2
+  double since_change = 0.0;   ///< tooth_length: time since the reading last changed, s
+  double release_pressure = 0.0;  ///< build_limit: wheel-cylinder pressure when the last release began, Pa
+  bool handed_back = false;  ///< latch_hand_back: fell below min_speed in this brake application
   bool active = false;         ///< regulating on the last tick
   int cycles = 0;              ///< releases started since the last activation
 };
