@@ -1,8 +1,9 @@
 #include "tractionlab/run/csv_writer.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cstring>
+
+#include "tractionlab/io/format.hpp"
 
 namespace tl {
 namespace {
@@ -35,8 +36,8 @@ void CsvRowWriter::flush() {
       std::uint64_t bits;
       std::memcpy(&bits, v, sizeof bits);
       if (bits != last.bits || last.len == 0) {
-        const auto res = std::to_chars(last.text, last.text + sizeof last.text, *v);  // shortest round-trip form: exact and deterministic
-        last.len = static_cast<unsigned char>(res.ptr - last.text);
+        // The shortest round-trip form, the same characters as std::to_chars (io/format.hpp).
+        last.len = static_cast<unsigned char>(io::shortest_chars(last.text, *v) - last.text);
         last.bits = bits;
       }
       std::memcpy(out, last.text, last.len);
