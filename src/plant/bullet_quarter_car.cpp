@@ -142,6 +142,7 @@ class BulletQuarterCar final : public Plant {
   ContactState ts_;
   PlantState s_;
   double hub_offset_ = 0.3;  // chassis centre of mass above the hub, m (the pose only)
+  double omega_n_ = 0.0;     // sqrt(kz / M), rad/s: the tire's vertical spring under M
   btStaticPlaneShape road_shape_{btVector3(0, 0, 1), 0};
   btCylinderShape wheel_shape_{btVector3(0.3, 0.1, 0.3)};
   std::unique_ptr<btRigidBody> wheel_;
@@ -169,6 +170,7 @@ BulletQuarterCar::BulletQuarterCar(const Scenario& sc) : p_(quarter_car_params(s
   wheel_->setLinearVelocity(btVector3(sc.initial_speed, 0, 0));
   wheel_->setAngularVelocity(btVector3(0, sc.initial_speed / r, 0));
 
+  omega_n_ = std::sqrt(p_.kz / p_.mass);
   s_.v = sc.initial_speed;
   s_.wheels[0].fz = fz0;
   s_.wheels[0].mu = road_.mu(0.0, 0.0);
@@ -220,14 +222,14 @@ void BulletQuarterCar::step(std::span<const WheelActuation> acts, double /*steer
   // is not read, and only torques about y act on the spin).
   const btVector3 vel = wheel_->getLinearVelocity();
   const double band = standstill_speed(p_, dt);
-  const double wn_dt = std::sqrt(p_.kz / p_.mass) * dt;  // the tire's vertical spring under M
+  const double wn_dt = omega_n_ * dt;
   if (within_standstill(vel.x(), hub_vel.x(), band) && within_standstill_spring(vel.z(), hub_vel.z(), band, wn_dt) &&
       within_standstill(r * wheel_->getAngularVelocity().y(), r * omega, band)) {
     hold_at_rest(*wheel_, wheel_->getCenterOfMassTransform());
   } else {
-    btTransform next = wheel_->getWorldTransform();
-    next.setOrigin(next.getOrigin() + vel * dt);
-    wheel_->setWorldTransform(next);
+    // In place: origin + v dt, the doubles setWorldTransform of a copy would store (no copy
+    // of the basis; the body's update revision, which only collision caches read, stays).
+    wheel_->getWorldTransform().getOrigin() += vel * dt;
   }
   wheel_->clearForces();
 

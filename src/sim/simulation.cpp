@@ -53,6 +53,7 @@ Simulation::Simulation(const Scenario& sc, std::ostream* csv)
   n_steps_ = std::lround(sc.sim.duration / sc.sim.dt);
   control_every_ = steps_per(1.0 / sc.controller.rate, sc.sim.dt);
   output_every_ = sc.sim.output_rate ? steps_per(1.0 / *sc.sim.output_rate, sc.sim.dt) : 1;
+  output_left_ = output_every_;
   if (sc.brakes.actuator == BrakeActuator::Hydraulic) {
     // Brake gain K = T_full / max_pressure: the driver's full demand is full master-cylinder pressure.
     const CarSpec& car = sc.vehicle.car;
@@ -194,7 +195,8 @@ void Simulation::step() {
   const std::size_t n = s.wheels.size();
   // Driver, then sense and control (every control tick; the command holds in between).
   driver_.demand(t, s, dt, demand_);
-  if (step_ % control_every_ == 0) {
+  if (control_left_ == 0) control_left_ = control_every_;
+  if (control_left_-- == control_every_) {  // step_ % control_every_ == 0
     const double dt_control = dt * static_cast<double>(control_every_);
     if (sensors_) {
       // The ECU's own state and the brake-light switch say whether the wheels may be slipping.
@@ -318,7 +320,9 @@ void Simulation::step() {
   if (!was_stopped && metrics_.stopped()) end_step_ = step_ + std::lround(sc_.sim.run_after_stop / dt);
 
   const bool last = step_ >= n_steps_ || (end_step_ && step_ >= *end_step_);
-  if (csv_ && (step_ % output_every_ == 0 || last)) write_row();
+  const bool output_tick = --output_left_ == 0;  // step_ % output_every_ == 0
+  if (output_tick) output_left_ = output_every_;
+  if (csv_ && (output_tick || last)) write_row();
   if (last) {
     done_ = true;
     finish_output();

@@ -93,6 +93,8 @@ class Simulation {
   long n_steps_ = 0;
   long control_every_ = 1;
   long output_every_ = 1;
+  long control_left_ = 0;  // steps to the next control tick (step_ % control_every_ without a division)
+  long output_left_ = 0;   // steps to the next CSV row (step_ % output_every_ == 0 when it reaches 0)
   std::optional<long> end_step_;  // set at the stop
   bool done_ = false;
   bool car_ = false;
