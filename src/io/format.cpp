@@ -49,34 +49,51 @@ constexpr char kDigitPairs[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-// The last 8 digits of n < 10^8, zero-padded, to p[0..8).
-void write8(char* p, std::uint32_t n) {
-  const std::uint32_t hi = n / 10000, lo = n % 10000;
-  std::memcpy(p, kDigitPairs + 2 * (hi / 100), 2);
-  std::memcpy(p + 2, kDigitPairs + 2 * (hi % 100), 2);
-  std::memcpy(p + 4, kDigitPairs + 2 * (lo / 100), 2);
-  std::memcpy(p + 6, kDigitPairs + 2 * (lo % 100), 2);
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+// The 8 ASCII digits of n < 10^8, zero-padded, in memory order of a little-endian word
+// (P. Khuong's and D. Lemire's SWAR conversion: both halves of 4 digits at once; checked
+// against printf("%08u") for every n < 10^8 when it was written).
+std::uint64_t digits8(std::uint32_t n) {
+  const std::uint64_t merged = (n / 10000) | (std::uint64_t(n % 10000) << 32);
+  const std::uint64_t top = ((merged * 10486ULL) >> 20) & ((0x7FULL << 32) | 0x7FULL);  // / 100
+  const std::uint64_t bot = merged - 100ULL * top;
+  const std::uint64_t hundreds = (bot << 16) + top;
+  std::uint64_t tens = (hundreds * 103ULL) >> 10;  // / 10
+  tens &= (0xFULL << 48) | (0xFULL << 32) | (0xFULL << 16) | 0xFULL;
+  tens += (hundreds - 10ULL * tens) << 8;
+  return tens + 0x3030303030303030ULL;
 }
 
-// The n >= 1 last decimal digits of d (n = decimal_digits(d) <= 20: all of them; more:
+// The n decimal digits of d < 10^24 (n = decimal_digits(d); more: zero-padded) to [p, p + n), n <= 24.
+void write_digits(char* p, std::uint64_t d, int n) {
+  char buf[24];
+  std::uint64_t w = digits8(static_cast<std::uint32_t>(d % 100000000));
+  std::memcpy(buf + 16, &w, 8);
+  if (n > 8) {
+    const std::uint64_t rest = d / 100000000;
+    w = digits8(static_cast<std::uint32_t>(rest % 100000000));
+    std::memcpy(buf + 8, &w, 8);
+    if (n > 16) {
+      w = digits8(static_cast<std::uint32_t>(rest / 100000000));
+      std::memcpy(buf, &w, 8);
+    }
+  }
+  std::memcpy(p, buf + 24 - n, static_cast<std::size_t>(n));
+}
+#else
+// The n >= 1 last decimal digits of d (n = decimal_digits(d): all of them; more:
 // zero-padded), right to left into [p, p + n).
 void write_digits(char* p, std::uint64_t d, int n) {
   char* e = p + n;
-  while (n >= 8) {
-    e -= 8;
-    n -= 8;
-    write8(e, static_cast<std::uint32_t>(d % 100000000));
-    d /= 100000000;
-  }
-  std::uint32_t r = static_cast<std::uint32_t>(d);
   while (n >= 2) {
     e -= 2;
     n -= 2;
-    std::memcpy(e, kDigitPairs + 2 * (r % 100), 2);
-    r /= 100;
+    std::memcpy(e, kDigitPairs + 2 * (d % 100), 2);
+    d /= 100;
   }
-  if (n) *--e = static_cast<char>('0' + r % 10);
+  if (n) *--e = static_cast<char>('0' + d % 10);
 }
+#endif
 
 }  // namespace
 
@@ -163,10 +180,9 @@ char* shortest_chars(char* first, double v) {
       for (int i = 0; i < e; ++i) *p++ = '0';
     } else if (n > -e) {
       const int ip = n + e;  // digits before the point
-      const std::uint64_t scale = kPow10[-e];
-      write_digits(p, d / scale, ip);
+      write_digits(p + 1, d, n);
+      for (int i = 0; i < ip; ++i) p[i] = p[i + 1];
       p[ip] = '.';
-      write_digits(p + ip + 1, d % scale, -e);
       p += n + 1;
     } else {
       *p++ = '0';

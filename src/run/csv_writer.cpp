@@ -17,18 +17,20 @@ CsvRowWriter::CsvRowWriter(std::ostream& out, std::size_t columns)
       columns_(columns),
       rows_per_chunk_(std::max<std::size_t>(1, kChunkBytes / (sizeof(double) * columns))),
       chunk_(rows_per_chunk_ * columns_),
-      cache_(columns_) {
-  text_.reserve(rows_per_chunk_ * columns_ * (sizeof(Cached::text) + 1));
-}
+      text_(new char[rows_per_chunk_ * columns_ * (sizeof(Cached::text) + 1)]),
+      cache_(columns_) {}
 
 void CsvRowWriter::flush() {
   // Many columns hold their value for many rows (the reference slip, the road's
   // friction, a held command, a phase flag): a value bitwise equal to the column's
-  // last one reuses its text instead of being formatted again (~400 instructions).
+  // last one reuses its text instead of being formatted again (~250 instructions).
   // Each number takes at most 24 characters (to_chars' longest double) and a
-  // separator: the buffer is sized for that, so the loop writes without checks.
-  text_.resize(filled_ * columns_ * (sizeof(Cached::text) + 1));
-  char* out = text_.data();
+  // separator: the buffer (32 bytes a value) has room for that, so the loop writes
+  // without checks, and copies 24 bytes of a text whatever its length (one fixed-size
+  // copy; the bytes after it are overwritten by the next value or not written out).
+  static_assert(sizeof(Cached::text) >= 24, "a text holds 24 characters");
+  char* const begin = text_.get();
+  char* out = begin;
   const double* v = chunk_.data();
   for (std::size_t r = 0; r < filled_; ++r) {
     for (std::size_t k = 0; k < columns_; ++k, ++v) {
@@ -40,12 +42,12 @@ void CsvRowWriter::flush() {
         last.len = static_cast<unsigned char>(io::shortest_chars(last.text, *v) - last.text);
         last.bits = bits;
       }
-      std::memcpy(out, last.text, last.len);
+      std::memcpy(out, last.text, 24);
       out += last.len;
       *out++ = k + 1 < columns_ ? ',' : '\n';
     }
   }
-  out_.write(text_.data(), out - text_.data());
+  out_.write(begin, out - begin);
   filled_ = 0;
 }
 

@@ -1,8 +1,9 @@
 // The time-series writer: rows of doubles, each written in the shortest form that
 // reads back to the same double (std::to_chars), comma separated, one row a line.
 //
-// Formatting is most of a row's cost (~50 ns a number: a 19-column row costs about
-// as much as three physics ticks of the quarter car). The simulation fills rows of
+// Formatting is most of a row's cost (~400 instructions a new value with io::shortest_chars,
+// ~550 with std::to_chars; a row of the quarter car's 19 columns, about 12 of them new,
+// costs about 1.5 physics ticks of the quarter car). The simulation fills rows of
 // a chunk with plain stores; a full chunk is formatted in one pass and written to
 // the stream with one call. A value bitwise equal to its column's last one reuses
 // that text. (A writer thread was tried and measured: on this 2-core machine it
@@ -11,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -43,7 +45,7 @@ class CsvRowWriter {
   std::size_t rows_per_chunk_;
   std::vector<double> chunk_;
   std::size_t filled_ = 0;
-  std::string text_;
+  std::unique_ptr<char[]> text_;  // a chunk's text: 32 bytes a value (not zero-filled)
   struct Cached {  // a column's last value and its text
     std::uint64_t bits = 0;
     unsigned char len = 0;
