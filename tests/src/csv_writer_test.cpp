@@ -89,9 +89,8 @@ TEST(ShortestChars, WritesWhatToCharsWrites) {
     const char* ea = std::to_chars(a, a + sizeof a, v).ptr;
     const char* eb = io::shortest_chars(b, v);
     ++checked;
-    if (std::string(a, ea) != std::string(b, eb)) {
-      if (++differ <= 10) ADD_FAILURE() << std::string(a, ea) << " written as " << std::string(b, eb);
-    }
+    const std::string ta(a, static_cast<std::size_t>(ea - a)), tb(b, static_cast<std::size_t>(eb - b));
+    if (ta != tb && ++differ <= 10) ADD_FAILURE() << ta << " written as " << tb;
   };
   for (int i = 0; i < 300000; ++i) {
     std::uint64_t bits = rng();
