@@ -50,7 +50,10 @@ SmcTerms AdaptiveSmc::terms(const WheelMeasurement& m, Phase phase, double s_d) 
   const double s = vstar > 0.0 ? (v - vw) / vstar : 0.0;  // eq. (6), measured
   // F_x0 per unit friction, forward positive (eq. 10 with the sign of -s).
   // With regressor_slip_min (braking only) the tire is read at max(s, regressor_slip_min).
-  const double s_tire = phase == Phase::Braking && p_.regressor_slip_min ? std::max(s, *p_.regressor_slip_min) : s;
+  // With regressor_floor_at_reference, at no less slip than s_d (either phase; regressor_slip_min
+  // then applies on top of it, braking).
+  const double s_ref = !p_.regressor_floor_at_reference ? s : phase == Phase::Braking ? std::max(s, s_d) : std::min(s, s_d);
+  const double s_tire = phase == Phase::Braking && p_.regressor_slip_min ? std::max(s_ref, *p_.regressor_slip_min) : s_ref;
   const double fx0 = -tire::nominal_force(h.tire, s_tire, fz) / h.tire.mu0;
   const double r2_over_i = h.wheel_radius * h.wheel_radius / h.wheel_inertia;
   const double r_over_i = h.wheel_radius / h.wheel_inertia;
@@ -128,7 +131,8 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
   st_.last_phase = phase;
   if (phase == Phase::Inactive) return out;
 
-  const double s_d = phase == Phase::Braking ? *p_.slip_ref_braking : *p_.slip_ref_traction;
+  const double s_d0 = phase == Phase::Braking ? *p_.slip_ref_braking : *p_.slip_ref_traction;
+  const double s_d = p_.slip_ref_speed ? s_d0 * (vstar * vstar) / (vstar * vstar + *p_.slip_ref_speed * *p_.slip_ref_speed) : s_d0;
   const SmcTerms t = terms(m, phase, s_d);
   const double K = p_.K ? *p_.K : t.K20;
   // The layer: fixed, or widened by the sensor ring's edge period travel / v*, which adds to
@@ -145,7 +149,10 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
                                : (t.pi_hat + st_.mu_hat * t.phi_hat + K * sw) / t.b_hat;
 
   // Adaptation d mu_hat/dt = phi_hat x / lambda, with projection on [mu_min, mu_max].
-  st_.mu_hat = std::clamp(st_.mu_hat + dt * t.phi_hat * t.x / p_.lambda, p_.mu_min, p_.mu_max);
+  // With adaptation_speed, the rates fade as v*^2 / (v*^2 + v_a^2) at low speed.
+  const double dt_adapt =
+      p_.adaptation_speed ? dt * (vstar * vstar) / (vstar * vstar + *p_.adaptation_speed * *p_.adaptation_speed) : dt;
+  st_.mu_hat = std::clamp(st_.mu_hat + dt_adapt * t.phi_hat * t.x / p_.lambda, p_.mu_min, p_.mu_max);
 
   if (p_.smoothing == Smoothing::LowPass) {
     if (dt != filter_dt_) {  // the tick length is fixed in a run: the gain is computed once
@@ -168,7 +175,7 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
     const bool braking = phase == Phase::Braking;
     const bool held_low = t.x > 0.0 && (braking ? m.brake_demand - uf <= 0.0 : uf >= std::max(m.drive_demand, 0.0));
     const bool held_high = t.x < 0.0 && (braking ? uf <= 0.0 : -uf >= p_.max_brake_torque);
-    if (!held_low && !held_high) st_.d_hat = std::clamp(st_.d_hat + dt * t.x / *p_.lambda_d, -t.Pi, t.Pi);
+    if (!held_low && !held_high) st_.d_hat = std::clamp(st_.d_hat + dt_adapt * t.x / *p_.lambda_d, -t.Pi, t.Pi);
   }
 
   out.phase = phase;

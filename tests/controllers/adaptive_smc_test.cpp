@@ -197,6 +197,58 @@ TEST(AdaptiveSmc, RegressorSlipMinReadsTheTireAtTheFloorWhileBraking) {
   EXPECT_DOUBLE_EQ(floor.state().mu_hat, mu0);
 }
 
+TEST(AdaptiveSmc, RegressorFloorAtReferenceReadsTheTireAtTheReferenceBelowIt) {
+  auto p = params();
+  p.regressor_floor_at_reference = true;
+  AdaptiveSmc floor(p), paper(params());
+  // Braking, sensed slip 0.05 < s_d = 0.15: phi_hat is the paper's at a wheel with slip s_d exactly.
+  const WheelMeasurement m{0.0, 20.0, 19.0, 2500.0, 0.0};
+  const WheelMeasurement at_ref{0.0, 20.0, 20.0 * (1.0 - 0.15), 2500.0, 0.0};
+  EXPECT_DOUBLE_EQ(floor.terms(m, Phase::Braking, 0.15).phi_hat, paper.terms(at_ref, Phase::Braking, 0.15).phi_hat);
+  EXPECT_NE(floor.terms(m, Phase::Braking, 0.15).phi_hat, paper.terms(m, Phase::Braking, 0.15).phi_hat);
+  // A negative sensed slip no longer reads as a driving force.
+  const WheelMeasurement neg{0.0, 20.0, 20.4, 2500.0, 0.0};
+  EXPECT_LT(floor.terms(neg, Phase::Braking, 0.15).phi_hat, 0.0);
+  // Above the reference (past it, toward the peak and beyond) the sensed slip is used.
+  const WheelMeasurement b{0.0, 20.0, 14.0, 2500.0, 0.0};
+  EXPECT_DOUBLE_EQ(floor.terms(b, Phase::Braking, 0.15).phi_hat, paper.terms(b, Phase::Braking, 0.15).phi_hat);
+  // Traction: min(s, s_d); a wheel spinning less than asked (s = -0.02 > -0.1) is read at s_d.
+  const WheelMeasurement d{0.0, 5.0, 5.0 / 0.98, 0.0, 1500.0};
+  const WheelMeasurement d_ref{0.0, 5.0, 5.0 / 0.9, 0.0, 1500.0};
+  EXPECT_NEAR(floor.terms(d, Phase::Traction, -0.1).phi_hat, paper.terms(d_ref, Phase::Traction, -0.1).phi_hat, 1e-9);
+}
+
+TEST(AdaptiveSmc, SlipRefSpeedLowersTheReferenceAsVStarSquared) {
+  // s_d(v*) = s_d v*^2 / (v*^2 + v_c^2): at v* = v_c it is s_d / 2; at 10 v_c, s_d 100 / 101.
+  auto p = params();
+  p.slip_ref_speed = 3.0;
+  for (double v : {3.0, 30.0}) {
+    AdaptiveSmc c(p);
+    const WheelMeasurement m{0.0, v, 0.9 * v, 2500.0, 0.0};
+    EXPECT_DOUBLE_EQ(c.update(m, 0.001).slip_ref, 0.15 * v * v / (v * v + 9.0)) << v;
+  }
+  AdaptiveSmc paper(params());
+  EXPECT_DOUBLE_EQ(paper.update(WheelMeasurement{0.0, 3.0, 2.7, 2500.0, 0.0}, 0.001).slip_ref, 0.15);
+}
+
+TEST(AdaptiveSmc, AdaptationSpeedFadesTheRatesAsVStarSquared) {
+  // One tick from the same state: the change of mu_hat is the paper's times v*^2 / (v*^2 + v_a^2).
+  auto p = params();
+  p.lambda_d = 3e-3;
+  auto q = p;
+  q.adaptation_speed = 4.0;
+  const double v = 4.0;  // v* = v_a: exactly half
+  AdaptiveSmc full(p), faded(q);
+  const WheelMeasurement m{0.0, v, 0.95 * v, 2500.0, 0.0};  // slip 0.05 < s_d: x < 0, both move
+  const double mu0 = full.state().mu_hat;
+  full.update(m, 0.001);
+  faded.update(m, 0.001);
+  ASSERT_NE(full.state().mu_hat, mu0);
+  EXPECT_NEAR(faded.state().mu_hat - mu0, 0.5 * (full.state().mu_hat - mu0), 1e-12);
+  ASSERT_NE(full.state().d_hat, 0.0);
+  EXPECT_NEAR(faded.state().d_hat, 0.5 * full.state().d_hat, 1e-12);
+}
+
 // lambda_d: the lumped-disturbance adaptation (docs/controller.md, "Through a real signal chain").
 
 TEST(AdaptiveSmc, WithoutLambdaDThereIsNoDisturbanceEstimate) {

@@ -52,6 +52,21 @@ struct AdaptiveSmcParams {
   /// max(s, regressor_slip_min), 1; a braked wheel's tire cannot drive the car, so a sensed
   /// slip below it is sensor error; empty: at the sensed slip (the paper).
   std::optional<double> regressor_slip_min;
+  /// The regressor phi_hat (in the law and in the adaptation) read at the sensed slip, but never
+  /// at less slip than the reference: braking at max(s, s_d), traction at min(s, s_d). Below the
+  /// reference the law's tire torque is the one that holds the wheel on the surface, so the tire's
+  /// own slip stiffness stays in the loop instead of being cancelled by a delayed, quantised copy,
+  /// and a sensed slip at or below 0 does not remove the brake; above it (past the peak) the law's
+  /// tire torque falls with the tire's and releases (docs/controller.md); false: the paper's law.
+  bool regressor_floor_at_reference = false;
+  /// Speed v_c of the slip reference's low-speed reduction, m/s: s_d (v*) = s_d v*^2 / (v*^2 + v_c^2),
+  /// a slip margin below the tire's peak that grows as the sensing and valve delays, counted in
+  /// slip, grow at low speed (docs/controller.md); empty: s_d at every speed (the paper).
+  std::optional<double> slip_ref_speed;
+  /// Speed v_a of the adaptation's low-speed fade, m/s: the rates of mu_hat (and d_hat) times
+  /// v*^2 / (v*^2 + v_a^2), as the sensed slip's error (edge period, quantisation) grows as 1 / v*
+  /// (docs/controller.md); empty: the full rates at every speed (the paper).
+  std::optional<double> adaptation_speed;
   Smoothing smoothing = Smoothing::LowPass;
   double filter_cutoff = 30.0;  ///< low-pass cut-off on u, Hz
   double boundary_layer = 0.2;  ///< width of sat(x / width), m/s
@@ -95,6 +110,15 @@ void describe(V& v, AdaptiveSmcParams& p) {
   v.open("regressor_slip_min", p.regressor_slip_min, -1.0, 1.0, "1",
          "braking: phi_hat read at max(s, this) (0: a braked tire does not drive; a lower sensed slip is sensor "
          "error); unset: at the sensed slip, the paper");
+  v.flag("regressor_floor_at_reference", p.regressor_floor_at_reference,
+         "phi_hat read at max(s, s_d) braking, min(s, s_d) traction: below the reference the law keeps the tire "
+         "torque that holds the surface instead of cancelling the tire's stiffness with a delayed copy "
+         "(docs/controller.md); false: at the sensed slip, the paper");
+  v.positive("slip_ref_speed", p.slip_ref_speed, "m/s",
+             "low-speed reduction of the slip reference: s_d v*^2 / (v*^2 + slip_ref_speed^2); unset: s_d at every speed");
+  v.positive("adaptation_speed", p.adaptation_speed, "m/s",
+             "low-speed fade of the adaptation: the rates of mu_hat and d_hat times v*^2 / (v*^2 + adaptation_speed^2); "
+             "unset: full rates");
   v.nonneg("auto_threshold", p.auto_threshold, "N m", "automatic activation: a demand above this engages the law");
   v.rule({"mu_max"}, false, [&] { return p.mu_max > p.mu_min; }, "'{P}.mu_max' must be greater than mu_min");
   v.rule({"mu_init"}, true, [&] { return !p.mu_init || (*p.mu_init >= p.mu_min && *p.mu_init <= p.mu_max); },
