@@ -48,7 +48,7 @@ expect:
   # No stop beats the friction: s >= 27.11^2 / (2 (0.5 g + 0.3)) = 27.11^2 / (2 x 5.205) = 70.6 m.
   # ABS with real sensing must not be worse than locking every wheel (the preset's
   # locked F(1) = 0.80 of the peak, drag left out): s <= 27.11^2 / (2 x 0.80 x 0.5 g) + 2.7 m (the ramp) = 96.4 m.
-  # Met since the law's lag is the valves' 3 ms (above): 89.35 m, seeds 2-4 88.87-89.30 m (with the
+  # Met since the law's lag is the valves' 3 ms (above): 89.36 m, seeds 2-4 88.90-89.42 m with est5's estimator (with the
   # Simulink's 10 ms it was 96.63 m, a known failure of issue 12).
   stopping_distance_m: {min: 70.6, max: 96.4}
   # The driver holds the heading on a uniform road: nothing turns the car.
