@@ -127,9 +127,30 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
   if (phase != st_.last_phase) {  // a law starts from the driver's torque
     st_.u_filtered = 0.0;
     st_.d_hat = 0.0;  // the lumped error of one phase's model is not the other's
+    st_.brake_mean = 0.0;
+    st_.holding = false;
   }
   st_.last_phase = phase;
   if (phase == Phase::Inactive) return out;
+
+  if (p_.hold_speed && phase == Phase::Braking) {
+    // Low-speed hold (docs/controller.md): below v_hold the ring's edge period exceeds a fraction
+    // of the wheel-tire mode's period and the sensed slip is aliased; the law then holds a brake
+    // it learned while it could see, below the tire's capacity, instead of modulating on it.
+    // Latched: the aliased wheel speed cannot switch it back. mu_hat and d_hat are frozen.
+    if (!st_.holding && vstar < *p_.hold_speed && st_.brake_mean > 0.0) st_.holding = true;
+    if (st_.holding) {
+      const double capacity = st_.mu_hat * hat_.mass * hat_.gravity * hat_.wheel_radius;
+      out.brake_torque = std::clamp(std::min({p_.hold_fraction * st_.brake_mean, capacity, m.brake_demand}), 0.0,
+                                    p_.max_brake_torque);
+      out.phase = phase;
+      const double s_d0h = *p_.slip_ref_braking;
+      out.slip_ref = p_.slip_ref_speed ? s_d0h * (vstar * vstar) / (vstar * vstar + *p_.slip_ref_speed * *p_.slip_ref_speed) : s_d0h;
+      out.mu_est = st_.mu_hat;
+      out.control = m.brake_demand - out.brake_torque;
+      return out;
+    }
+  }
 
   const double s_d0 = phase == Phase::Braking ? *p_.slip_ref_braking : *p_.slip_ref_traction;
   const double s_d = p_.slip_ref_speed ? s_d0 * (vstar * vstar) / (vstar * vstar + *p_.slip_ref_speed * *p_.slip_ref_speed) : s_d0;
@@ -185,6 +206,10 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
   if (phase == Phase::Braking) {
     // T = T_b + u (eq. 15): the brake carries T_b + u; brakes only retard.
     out.brake_torque = std::clamp(m.brake_demand - uf, 0.0, p_.max_brake_torque);
+    if (p_.hold_speed) {  // the mean brake the hold learns (exponential, time constant hold_window)
+      const double a = std::min(dt / p_.hold_window, 1.0);
+      st_.brake_mean = st_.brake_mean > 0.0 ? st_.brake_mean + a * (out.brake_torque - st_.brake_mean) : out.brake_torque;
+    }
   } else {
     // T = u (eq. 17): the engine torque is cut to u (never above the driver's
     // demand); a negative u is applied by the brake.

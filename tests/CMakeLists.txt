@@ -74,6 +74,12 @@ set_tests_properties(cli/tire_cmd PROPERTIES TIMEOUT 120)
 add_test(NAME sensors/seed_robustness COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sensors/seed_robustness.sh
          $<TARGET_FILE:tractionlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sensors-seed-robustness)
 set_tests_properties(sensors/seed_robustness PROPERTIES TIMEOUT 600)
+# Issue 12's figure for adaptive_smc with real sensors and the hydraulic modulator: within 5 % of
+# the same law with ideal sensing and torque actuation (dry, wet, snow), no lock while active (and
+# split-mu, mu-jump), sensors.seed 1..4; a control run without hold_speed must lock.
+add_test(NAME sensors/hydraulic_smc_figure COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sensors/hydraulic_smc_figure.sh
+         $<TARGET_FILE:tractionlab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sensors-hydraulic-smc-figure)
+set_tests_properties(sensors/hydraulic_smc_figure PROPERTIES TIMEOUT 300)
 if(TL_ENABLE_RENDER AND TARGET tractionlab_frames)
   add_test(NAME cli/frames_module COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/frames_module.sh $<TARGET_FILE:tractionlab>
            $<TARGET_FILE:tractionlab_frames> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-frames-module)

@@ -31,7 +31,18 @@ driver:
 #   of brake (|x| = s_d v* = 0.24-3.3 m/s); inside it the PI loop s^2 + (K / phi) s + 1 / lambda_d
 #   has its slow root near (1 / lambda_d) / (K / phi): 0.8 1/s at 27.8 m/s (K / phi = 400 1/s),
 #   5.7 1/s at 2 m/s (K / phi = 65 1/s), a decade below the layer's own rate: it leaves the margin.
-controller: {type: adaptive_smc, smoothing: boundary_layer, boundary_layer: 0.5, boundary_layer_travel: 0.0406, lambda_d: 3.0e-3, slip_ref: 0.12, min_speed: 2.0}   # ABS hands back to the driver below 2 m/s
+# The low-speed keys (issue 12, docs/controller.md "Low-speed hold"): regressor_floor_at_reference,
+# slip_ref_speed 3 m/s, adaptation_speed 8 m/s, boundary_layer_travel 0.12 m (3 x the ring's 0.0406 m,
+# the previous pass's measured setting), and hold_speed / hold_fraction:
+# - hold_speed = 5 m/s: below the wheel-tire mode (15-40 Hz at 2-5 m/s, docs/brakes.md) the law
+#   needs 3 edges per period to see it; the 48-tooth ring gives one per 2 pi r / 48 = 0.0406 m, so
+#   it stops seeing a 40 Hz mode where 0.0406 m / v > (1 / 40 Hz) / 3: v < 0.0406 x 40 x 3 = 4.9 m/s.
+#   Below it the law (still active) holds the brake instead of modulating on the aliased slip.
+# - hold_fraction = 0.85 of the mean brake it commanded over the last 0.1 s above 5 m/s (capped
+#   at mu_hat F_z r): the mean sits at the reference slip, below the peak; 15 % covers the pitch's
+#   load change and the law's ripple (measured: 0.9 locks a wheel on snow or mu-jump for 1 of 8
+#   seeds at hold_speed 4-4.5 m/s, 0.85 at 4.5-5 m/s locks none of seeds 1-8 on the five roads).
+controller: {type: adaptive_smc, smoothing: boundary_layer, boundary_layer: 0.5, boundary_layer_travel: 0.12, lambda_d: 3.0e-3, regressor_floor_at_reference: true, slip_ref_speed: 3.0, adaptation_speed: 8.0, hold_speed: 5.0, hold_fraction: 0.85, slip_ref: 0.12, min_speed: 2.0}   # ABS hands back to the driver below 2 m/s
 brakes: {actuator: hydraulic}
 sensors:   # what the ECU sees (as scenarios/sensors/, docs/sensors.md)
   seed: 1

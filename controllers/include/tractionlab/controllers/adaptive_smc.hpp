@@ -67,6 +67,15 @@ struct AdaptiveSmcParams {
   /// v*^2 / (v*^2 + v_a^2), as the sensed slip's error (edge period, quantisation) grows as 1 / v*
   /// (docs/controller.md); empty: the full rates at every speed (the paper).
   std::optional<double> adaptation_speed;
+  /// Braking: the low-speed hold speed v_hold, m/s. Once the sensed v* falls below it the law
+  /// stops modulating on the sensed slip (the ring's edge period is then longer than a fraction of
+  /// the wheel-tire mode's period, so the slip it reads is aliased) and holds the brake at
+  /// hold_fraction times the mean brake it commanded over the last hold_window above v_hold,
+  /// capped at the tire capacity mu_hat F_z_hat r_hat and at the driver's demand; the law stays
+  /// active (latched until its phase ends; docs/controller.md); empty: no hold (exactly as before).
+  std::optional<double> hold_speed;
+  double hold_fraction = 0.9;   ///< fraction of the learned mean brake that is held, 1 (with hold_speed)
+  double hold_window = 0.1;     ///< time constant of the learned mean brake, s (with hold_speed)
   Smoothing smoothing = Smoothing::LowPass;
   double filter_cutoff = 30.0;  ///< low-pass cut-off on u, Hz
   double boundary_layer = 0.2;  ///< width of sat(x / width), m/s
@@ -119,6 +128,11 @@ void describe(V& v, AdaptiveSmcParams& p) {
   v.positive("adaptation_speed", p.adaptation_speed, "m/s",
              "low-speed fade of the adaptation: the rates of mu_hat and d_hat times v*^2 / (v*^2 + adaptation_speed^2); "
              "unset: full rates");
+  v.positive("hold_speed", p.hold_speed, "m/s",
+             "braking: below this v* hold the brake at hold_fraction of its mean over the last hold_window "
+             "(capped at mu_hat F_z r) instead of modulating on the aliased sensed slip; unset: no hold");
+  v.open("hold_fraction", p.hold_fraction, 0.0, 1.0, "1", "fraction of the learned mean brake held below hold_speed");
+  v.positive("hold_window", p.hold_window, "s", "time constant of the learned mean brake (with hold_speed)");
   v.nonneg("auto_threshold", p.auto_threshold, "N m", "automatic activation: a demand above this engages the law");
   v.rule({"mu_max"}, false, [&] { return p.mu_max > p.mu_min; }, "'{P}.mu_max' must be greater than mu_min");
   v.rule({"mu_init"}, true, [&] { return !p.mu_init || (*p.mu_init >= p.mu_min && *p.mu_init <= p.mu_max); },
@@ -131,6 +145,8 @@ struct AdaptiveSmcState {
   double u_filtered = 0.0; ///< low-passed control, N m
   double d_hat = 0.0;      ///< lumped disturbance estimate (lambda_d set), m/s^2; 0 otherwise
   Phase last_phase = Phase::Inactive;
+  double brake_mean = 0.0;  ///< mean brake commanded above hold_speed (hold_speed set), N m
+  bool holding = false;     ///< below hold_speed: the brake is held (hold_speed set)
 };
 
 /// Terms of eq. (18) evaluated with the controller's model for one tick.
