@@ -107,7 +107,6 @@ if(BUILD_TESTING)
   # with the metric that fails, and in the scenario's comment). Its test passes only
   # while exactly that bound fails; once it holds, the test fails and the entry goes.
   set(TL_KNOWN_FAILURES
-      "sensors/car-dry-adaptive-smc=stopping_distance_m"  # issue 12: real sensing, dry, 50.22 m > 49.6 m
       # issue 12, real sensing + the hydraulic modulator (docs/brakes.md, "Real sensors and
       # the modulator"): wheels lock while the law is active
       "hydraulic/sensors-car-wet-rule-based=lock_time_active_s"

@@ -12,7 +12,11 @@ driver:
   # (with 0.5 s it learns the tires' settling slip instead, docs/sensors.md); full pedal in 0.2 s.
   brake_pedal: [[0, 0], [2.0, 0], [2.2, 1.0]]   # locks every wheel without ABS
   steering: {mode: hold_heading}
-controller: {type: adaptive_smc, slip_ref: 0.12, min_speed: 2.0, delay: 0.002}
+# The low-speed keys (issue 12, docs/controller.md "Low-speed hold"; as scenarios/hydraulic/sensors-car-dry-
+# adaptive-smc.yaml): the regressor at no less slip than s_d, s_d and the adaptation faded below 3 and 8 m/s,
+# and below hold_speed = 5 m/s (the 48-tooth ring's 0.0406 m edge spacing gives fewer than 3 edges per period
+# of a 40 Hz wheel-tire mode below 0.0406 x 40 x 3 = 4.9 m/s) the brake held at 0.85 of its mean over 0.1 s.
+controller: {type: adaptive_smc, slip_ref: 0.12, min_speed: 2.0, delay: 0.002, regressor_floor_at_reference: true, slip_ref_speed: 3.0, adaptation_speed: 8.0, hold_speed: 5.0, hold_fraction: 0.85}
 sensors:
   seed: 1
   wheel: {teeth: 48, method: period, timer: 1.0e-6, min_speed: 0.8}
@@ -44,10 +48,9 @@ expect:
   # No stop beats the friction: s >= 27.11^2 / (2 (mu g + drag + rolling)) = 27.11^2 / (2 x 10.1) = 36.4 m.
   # ABS with real sensing must not be worse than locking every wheel (the preset's
   # locked F(1) = 0.80 of the peak, drag left out): s <= 27.11^2 / (2 x 0.80 x 1 g) + 2.7 m (the ramp) = 49.5 m.
-  # NOT MET: the adaptive SMC with real sensing stops in 50.22 m with seed 1 (est5; 46.98 m with est3's
-  # estimator), 47.5-53.2 m over seeds 1-8 (est3's estimator 47.0-52.7 m: 5 of 8 over the bound
-  # either way): about as good as locked wheels. A known failure (issue 12): CTest passes this
-  # scenario only while exactly this bound fails (TL_KNOWN_FAILURES in CMakeLists.txt).
+  # Met since the low-speed keys above (seeds 1-8: 39.6-40.2 m, no wheel locked while the law is
+  # active); before, the paper's law stopped in 47.5-53.2 m over seeds 1-8 (50.22 m with seed 1: 5 of 8
+  # over this bound), about as good as locked wheels (a known failure until then, issue 12).
   stopping_distance_m: {min: 36.3, max: 49.6}
   # The driver holds the heading on a uniform road: nothing turns the car.
   heading_change_rad: {max: 0.02}

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -367,6 +368,66 @@ TEST(Passthrough, DriverTorquesPassClipped) {
   EXPECT_DOUBLE_EQ(c.brake_torque, 2000.0);
   EXPECT_DOUBLE_EQ(c.drive_torque, 10.0);
   EXPECT_EQ(c.phase, Phase::Inactive);
+}
+
+// hold_speed: the low-speed hold (docs/controller.md, "Low-speed hold").
+
+TEST(AdaptiveSmc, HoldSpeedUnsetChangesNothingAboveAndBelowIt) {
+  // hold_fraction and hold_window alone (hold_speed unset) leave every command as before.
+  auto p = params();
+  p.smoothing = Smoothing::BoundaryLayer;
+  auto q = p;
+  q.hold_fraction = 0.5;
+  q.hold_window = 0.01;
+  AdaptiveSmc a(p), b(q);
+  for (int i = 0; i < 400; ++i) {
+    const double v = 10.0 - 0.02 * i;  // 10 m/s down to 2 m/s
+    const WheelMeasurement m{0.001 * i, v, (0.9 + 0.05 * std::sin(0.3 * i)) * v, 2500.0, 0.0};
+    const WheelCommand ca = a.update(m, 0.001), cb = b.update(m, 0.001);
+    ASSERT_EQ(ca.brake_torque, cb.brake_torque) << i;
+    ASSERT_EQ(ca.phase, cb.phase) << i;
+  }
+}
+
+TEST(AdaptiveSmc, HoldSpeedHoldsAFractionOfTheLearnedMeanBrakeAndStaysActive) {
+  auto p = params();
+  p.smoothing = Smoothing::BoundaryLayer;
+  p.hold_speed = 5.0;
+  p.hold_fraction = 0.8;
+  p.hold_window = 0.05;
+  p.mu_max = 1.2;
+  AdaptiveSmc c(p);
+  // Above v_hold the law modulates; the mean it learns is an exponential mean of its brake.
+  double mean = 0.0;
+  const double a = 0.001 / 0.05;
+  int i = 0;
+  for (; i < 300; ++i) {
+    const double v = 8.0 - 0.01 * i;  // 8 m/s down to 5.01 m/s
+    const WheelMeasurement m{0.001 * i, v, (0.88 + 0.04 * std::sin(0.2 * i)) * v, 2500.0, 0.0};
+    const WheelCommand cmd = c.update(m, 0.001);
+    ASSERT_EQ(cmd.phase, Phase::Braking);
+    mean = mean > 0.0 ? mean + a * (cmd.brake_torque - mean) : cmd.brake_torque;
+  }
+  ASSERT_GT(mean, 100.0);
+  const double mu_hat = c.state().mu_hat;
+  const WheelModel& h = c.estimated_model();
+  const double expected = std::min({0.8 * mean, mu_hat * h.mass * h.gravity * h.wheel_radius, 2500.0});
+  // Below it: a constant brake, whatever the (aliased) sensed wheel speed does, even when the
+  // sensed v* swings back above v_hold (latched); mu_hat frozen; the law still active.
+  for (int k = 0; k < 200; ++k, ++i) {
+    const double v = 4.9 - 0.01 * k;
+    const double vw = (k > 0 && k % 7 == 0) ? 1.3 * v + 1.0 : (k % 3 == 0 ? 0.2 * v : 1.05 * v);
+    const WheelCommand cmd = c.update(WheelMeasurement{0.001 * i, v, vw, 2500.0, 0.0}, 0.001);
+    ASSERT_EQ(cmd.phase, Phase::Braking) << k;
+    ASSERT_NEAR(cmd.brake_torque, expected, 1e-9 * expected) << k;
+    ASSERT_EQ(c.state().mu_hat, mu_hat) << k;
+  }
+  // Never above the driver's demand.
+  EXPECT_DOUBLE_EQ(c.update(WheelMeasurement{0.001 * i, 3.0, 3.0, 0.5 * expected, 0.0}, 0.001).brake_torque,
+                   0.5 * expected);
+  // Releasing the pedal ends the phase: the next stop learns afresh (no hold at its start).
+  EXPECT_EQ(c.update(WheelMeasurement{0.001 * i, 3.0, 3.0, 0.0, 0.0}, 0.001).phase, Phase::Inactive);
+  EXPECT_FALSE(c.state().holding);
 }
 
 }  // namespace
