@@ -4,11 +4,18 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 namespace tl::ctrl {
 namespace {
 
 double sign(double x) { return static_cast<double>((x > 0.0) - (x < 0.0)); }
+
+/// The low-speed fade of slip_ref_speed and adaptation_speed: q v*^2 / (v*^2 + v_c^2), or q
+/// itself where the key is unset.
+double faded(double q, double vstar, const std::optional<double>& v_c) {
+  return v_c ? q * (vstar * vstar) / (vstar * vstar + *v_c * *v_c) : q;
+}
 
 }  // namespace
 
@@ -133,6 +140,8 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
   st_.last_phase = phase;
   if (phase == Phase::Inactive) return out;
 
+  const double s_d0 = phase == Phase::Braking ? *p_.slip_ref_braking : *p_.slip_ref_traction;
+  const double s_d = faded(s_d0, vstar, p_.slip_ref_speed);
   if (p_.hold_speed && phase == Phase::Braking) {
     // Low-speed hold (docs/controller.md): below v_hold the ring's edge period exceeds a fraction
     // of the wheel-tire mode's period and the sensed slip is aliased; the law then holds a brake
@@ -144,16 +153,13 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
       out.brake_torque = std::clamp(std::min({p_.hold_fraction * st_.brake_mean, capacity, m.brake_demand}), 0.0,
                                     p_.max_brake_torque);
       out.phase = phase;
-      const double s_d0h = *p_.slip_ref_braking;
-      out.slip_ref = p_.slip_ref_speed ? s_d0h * (vstar * vstar) / (vstar * vstar + *p_.slip_ref_speed * *p_.slip_ref_speed) : s_d0h;
+      out.slip_ref = s_d;
       out.mu_est = st_.mu_hat;
       out.control = m.brake_demand - out.brake_torque;
       return out;
     }
   }
 
-  const double s_d0 = phase == Phase::Braking ? *p_.slip_ref_braking : *p_.slip_ref_traction;
-  const double s_d = p_.slip_ref_speed ? s_d0 * (vstar * vstar) / (vstar * vstar + *p_.slip_ref_speed * *p_.slip_ref_speed) : s_d0;
   const SmcTerms t = terms(m, phase, s_d);
   const double K = p_.K ? *p_.K : t.K20;
   // The layer: fixed, or widened by the sensor ring's edge period travel / v*, which adds to
@@ -171,8 +177,7 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
 
   // Adaptation d mu_hat/dt = phi_hat x / lambda, with projection on [mu_min, mu_max].
   // With adaptation_speed, the rates fade as v*^2 / (v*^2 + v_a^2) at low speed.
-  const double dt_adapt =
-      p_.adaptation_speed ? dt * (vstar * vstar) / (vstar * vstar + *p_.adaptation_speed * *p_.adaptation_speed) : dt;
+  const double dt_adapt = faded(dt, vstar, p_.adaptation_speed);
   st_.mu_hat = std::clamp(st_.mu_hat + dt_adapt * t.phi_hat * t.x / p_.lambda, p_.mu_min, p_.mu_max);
 
   if (p_.smoothing == Smoothing::LowPass) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hand_back.hpp"
+
 namespace tl::ctrl {
 
 RuleBasedAbs::RuleBasedAbs(const RuleBasedAbsParams& p) : p_(p) { reset(); }
@@ -59,11 +61,9 @@ WheelCommand RuleBasedAbs::update(const WheelMeasurement& m, double dt) {
   const double cap = std::clamp(m.brake_demand, 0.0, p_.max_brake_torque);  // min(T_driver, T_max)
   const double vstar = std::max(m.v, m.wheel_speed);
   bool active = m.brake_demand > p_.min_demand && vstar >= p_.min_speed;
-  if (p_.latch_hand_back) {
-    if (m.brake_demand <= p_.min_demand) st_.handed_back = false;
-    else if (vstar < p_.min_speed && st_.active) st_.handed_back = true;
-    if (st_.handed_back) active = false;
-  }
+  if (p_.latch_hand_back &&
+      handed_back_now(st_.handed_back, st_.active, m.brake_demand, p_.min_demand, vstar, p_.min_speed))
+    active = false;
   if (!active) {
     // Valves at rest: the driver's torque passes through; the next regulation starts at phase 1.
     st_.active = false;

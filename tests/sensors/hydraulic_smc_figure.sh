@@ -10,16 +10,7 @@
 # - all five (dry, wet, snow, split-mu, mu-jump): no wheel locked while its law is active.
 # A control run (wet, seed 3, without hold_speed) must lock a wheel, or the check measures nothing.
 #   hydraulic_smc_figure.sh TRACTIONLAB SOURCE_DIR WORK_DIR
-set -u
-TL=$1
-SRC=$2
-WORK=$3
-rm -rf "$WORK"
-mkdir -p "$WORK"
-fail=0
-metric() {  # summary.json key -> value
-  sed -n "s/.*\"$2\": *\([-0-9.eE+]*\).*/\1/p" "$1" 2>/dev/null | head -1
-}
+. "$(dirname "$0")/common.sh"  # TL SRC WORK, fail, metric
 ctrl() {  # the scenario's controller: flow mapping
   sed -n 's/^controller: *\({.*}\).*/\1/p' "$SRC/scenarios/hydraulic/sensors-car-$1-adaptive-smc.yaml"
 }

@@ -6,16 +6,7 @@
 # (docs/sensors.md, "Robustness to the sensor seed"). The noise is the only random source; a
 # seed changes the accelerometer's noise, and with it the offset the estimator fits while rolling.
 #   seed_robustness.sh TRACTIONLAB SOURCE_DIR WORK_DIR
-set -u
-TL=$1
-SRC=$2
-WORK=$3
-rm -rf "$WORK"
-mkdir -p "$WORK"
-fail=0
-metric() {  # summary.json key -> value
-  sed -n "s/.*\"$2\": *\([-0-9.eE+]*\).*/\1/p" "$1" 2>/dev/null | head -1
-}
+. "$(dirname "$0")/common.sh"  # TL SRC WORK, fail, metric
 check() {  # label scenario seed bound extra-args...
   local label=$1 scn=$2 seed=$3 bound=$4
   shift 4

@@ -40,7 +40,8 @@ struct BangBangParams {
   std::optional<double> hold_band;
   /// Speed v_R below which R is scheduled as R (v* / v_R)^2, m/s: the slip's response to a
   /// torque grows as 1 / v and the ring's edge period as 1 / v; unset: R at every speed.
-  std::optional<double> rate_speed;  /// Once v* falls below min_speed during a brake application the law stays off until the
+  std::optional<double> rate_speed;
+  /// Once v* falls below min_speed during a brake application the law stays off until the
   /// demand is released (production ABS hands back for the rest of the stop: a stale wheel
   /// reading above min_speed would otherwise re-engage it); false: v* decides every tick.
   bool latch_hand_back = false;

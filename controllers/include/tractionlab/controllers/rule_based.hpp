@@ -88,7 +88,8 @@ struct RuleBasedAbsParams {
   /// After the first release of a regulation, phases 1 and 5 build at full rate only below
   /// this fraction of the wheel-cylinder pressure at which the last release began, then in
   /// phase 7's pulses (valves only), 1; unset: full rate while the phase lasts.
-  std::optional<double> build_limit;  /// Once v* falls below min_speed during a brake application the law stays off until the
+  std::optional<double> build_limit;
+  /// Once v* falls below min_speed during a brake application the law stays off until the
   /// demand is released (production ABS hands back for the rest of the stop: a stale wheel
   /// reading above min_speed would otherwise re-engage it); false: v* decides every tick.
   bool latch_hand_back = false;
