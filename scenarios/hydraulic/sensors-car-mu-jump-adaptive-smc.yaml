@@ -1,15 +1,17 @@
-# Friction drop while braking: dry (1.0) to packed snow (0.2) at x = 30 m, from 100 km/h, with
+# Friction drop while braking: dry (1.0) to packed snow (0.2) at x = 71 m (16 m after the pedal, as 30 m was with a 0.5 s roll), from 100 km/h, with
 # the hydraulic modulator, adaptive_smc on every wheel, the driver holding the heading, real sensors (48 teeth, accelerometer 0.05 m/s^2 rms, fused speed estimate).
 name: hydraulic-sensors-car-mu-jump-adaptive-smc
-description: "Braking from 100 km/h, mu 1.0 -> 0.2 at x = 30 m, adaptive_smc through the hydraulic modulator, 48-tooth sensors, fused speed estimate."
+description: "Braking from 100 km/h, mu 1.0 -> 0.2 at x = 71 m, adaptive_smc through the hydraulic modulator, 48-tooth sensors, fused speed estimate."
 vehicle: {model: car, preset: sedan}
 # tire: the preset's (scenarios/presets/tire/sedan.yaml: peak 1.0 at s = 0.16, Pacejka similarity).
 road:
   mu: 1.0
-  mu_zones: [[-100, 1.0], [30, 0.2]]    # along x: start m, mu
+  mu_zones: [[-100, 1.0], [71, 0.2]]    # along x: start m, mu (the jump: see below)
 initial: {speed_kmh: 100}
 driver:
-  brake_pedal: [[0, 0], [0.5, 0], [0.7, 1.0]]
+  # 2 s rolling first: the ECU learns the accelerometer's offset from the freely rolling wheels
+  # (roll_fit below; with 0.5 s it learns the tires' settling slip instead, docs/sensors.md); full pedal in 0.2 s.
+  brake_pedal: [[0, 0], [2.0, 0], [2.2, 1.0]]
   steering: {mode: hold_heading}
 # smoothing: the law's boundary layer sat(x / 0.5 m/s) instead of its 30 Hz low-pass on sign(x)
 # (docs/brakes.md, "The adaptive SMC through the modulator"): inside the layer the law is
@@ -51,12 +53,32 @@ sensors:   # what the ECU sees (as scenarios/sensors/, docs/sensors.md)
   accel: {noise: 0.05, bias: 0.02}   # m/s^2 rms noise, bias
   lateral: {noise: 0.05}
   yaw_rate: {noise: 0.002}
-  # The sedan pitches 4.8e-3 rad per m/s^2 of deceleration (scenarios/sensors/car-wet-adaptive-smc.yaml).
-  # Its pitch mode (1.35 Hz, damping 0.36), the coasting forces that do not pitch it and the
-  # confirmation over 3 tire relaxation lengths (0.3 m): scenarios/sensors/car-wet-adaptive-smc.yaml.
-  estimator: {type: fusion, pitch_gradient: 4.8e-3, pitch_frequency: 1.35, pitch_damping: 0.36, coast_rolling: 0.0553, coast_drag: 3.03e-4, confirm_travel: 0.3}
+  # The estimator set of scenarios/sensors/ (est5: every term from the sedan's parameters, the same
+  # on every road; copied from scenarios/sensors/car-wet-adaptive-smc.yaml, docs/sensors.md "Every seed (est5)"):
+  # The sedan's pitch (docs/sensors.md, "The pitch model, derived"): the load transfer m h = 825 N m per
+  # m/s^2 on the pitch stiffness 2 k (a^2 + b^2) = 2 x 23551 N/m x (1.2^2 + 1.5^2) m^2 = 1.738e5 N m/rad
+  # (spring and tire in series) less the weight's moment m g h = 8093 N m/rad (the CG moves forward over
+  # the ground as the body pitches): k_p = 825 / 1.657e5 = 4.98e-3 rad per m/s^2; on I_yy = 2400 kg m^2
+  # sqrt(1.657e5 / 2400) = 8.31 rad/s, 1.32 Hz; the dampers 2 c (a^2 + b^2) = 14760 N m s/rad: damping
+  # ratio 14760 / (2 sqrt(1.657e5 x 2400)) = 0.37. The suspension line pitches with the body: each spring
+  # also takes H theta of the horizontal force H = F_z A / g through its joint, which stiffens the pitch by
+  # 1 + k_p s A (A / g + e): s = k / k_spring = 23551 / 26000 = 0.906, e = (b - a) / (2 h) = 0.3 / 1.1 =
+  # 0.273 (4.6 % at 0.9 g, 0.4 % at 0.2 g). The accelerometer's axis pitches too: a = (f_x + g sin theta) / cos theta.
+  # Coasting forces that do not pitch it: drag at the centre of mass (c_air / m = 0.40 / 1500 = 2.67e-4 1/m),
+  # and of the rolling resistance (c1 + c2 v^2) g, at the axle, the share r / h = 0.31 / 0.55 = 0.564:
+  # 0.01 x 9.81 x 0.564 = 0.0553 m/s^2 and 2.67e-4 + 6.5e-6 x 9.81 x 0.564 = 3.03e-4 1/m.
+  # A released tire's overshoot of the ground speed relaxes over a few relaxation lengths (the preset's
+  # sigma = 0.1 m): a wheel above the estimate confirms it only after 3 sigma = 0.3 m of travel as well as 20 ms.
+  # Rolling freely the fastest (rear) wheel carries its rolling resistance less its spin-down,
+  # (0.01 + 6.5e-6 x 27.4^2) x 3220 N - 1.1 x 0.33 / 0.31^2 = 44.1 N on the slip stiffness 19 x 3220 N:
+  # roll_slip 7.2e-4; the offset at the pedal is the least-squares slope over the last 1.5 s of the roll
+  # (the first 0.5 s, where the simulated car settles, left out).
+  estimator: {type: fusion, pitch_gradient: 4.98e-3, pitch_frequency: 1.32, pitch_damping: 0.37, pitch_spring_share: 0.906, pitch_load_balance: 0.273, pitch_tilt: true, coast_rolling: 0.0553, coast_drag: 3.03e-4, confirm_travel: 0.3, roll_slip: 7.2e-4, roll_fit: 1.5}
 sim: {duration: 25, stop_speed: 0.5}
 expect:
+  # The pedal comes at v_b = 27.10 m/s, x_b = 54.88 m: 2 s of coasting from 27.78 m/s,
+  # (m + 4 I / r^2) dv/dt = -(0.40 v^2 + (0.01 + 6.5e-6 v^2) m g), m = 1500 kg, I = 1.1 kg m^2, r = 0.31 m
+  # (the run: 27.106 m/s, 54.880 m). stopping_distance_m counts from there (x at the stop minus x_b, docs/metrics.md).
   # No wheel may lock after the jump while the law is active: the modulator must dump the
   # dry-road pressure (up to 150 bar, 54 ms through the outlet) before the wheel stops.
   # Met since 20 Dec 2026 (the fused estimator's rework and the car's one symmetric solve);
@@ -64,7 +86,15 @@ expect:
   # modulator"). Marginal: the laws' limit cycles make this sensitive to small changes.
   lock_time_active_s: {max: 0.0}
   heading_change_rad: {max: 0.05}
-  # Friction bound (as scenarios/car/mu-high-to-low-abs.yaml): s >= 110 m. Upper: even with
-  # no braking before the jump, the snow stop from 27.8 m/s at ECE R13-H's utilisation 0.75
-  # takes 27.78^2 / (2 x 0.75 x 0.2 g) = 262.2 m: s <= 30 + 262.2 + 2.8 m (build) = 295 m.
-  stopping_distance_m: {min: 110, max: 295}
+  # The jump at x = 71 m: 71 - 54.88 = 16.1 m after the pedal, as 30 m was 30 - 13.85 = 16.2 m after it with the
+  # 0.5 s roll; the rear contact points cross it 1.5 m later (the CG 1.5 m ahead of the rear axle): 17.6 m.
+  # Friction bound (as scenarios/car/mu-high-to-low-abs.yaml, counting the rear axle): at most 17.6 m of dry
+  # braking (1.0 g + 0.3) leaves sqrt(27.10^2 - 2 x 10.11 x 17.6) = 19.4 m/s; on snow the rest takes at least
+  # 19.4^2 / (2 (0.2 g + 0.3)) = 83.6 m: s >= 17.6 + 83.6 = 101.2 -> 101 m (106.4 m counting the CG alone).
+  # Upper: even with no braking before the jump, the snow stop from v_b at ECE R13-H's utilisation 0.75
+  # takes 27.10^2 / (2 x 0.75 x 0.2 g) = 249.5 m: s <= 17.6 + 249.5 + 2.7 m (build) = 269.9 -> 270 m.
+  stopping_distance_m: {min: 101, max: 270}
+  # Issue 12's figure: v_ref within 3 % of the true speed above 5 km/h (a 3 % speed error is a slip
+  # error of 0.03, the whole width of the slip band a law is asked to hold; docs/sensors.md, "Figures").
+  # est5's estimator and the 2 s roll: 0.33-2.14 % over sensors.seed 1-8 (7.01 % at most before, wet).
+  vref_max_error: {max: 0.03}

@@ -8,7 +8,9 @@ vehicle: {model: car, preset: sedan}
 road: {mu: 0.5}
 initial: {speed_kmh: 100}
 driver:
-  brake_pedal: [[0, 0], [0.5, 0], [0.7, 1.0]]   # full pedal in 0.2 s (150 bar in the master cylinder)
+  # 2 s rolling first: the ECU learns the accelerometer's offset from the freely rolling wheels
+  # (roll_fit below; with 0.5 s it learns the tires' settling slip instead, docs/sensors.md); full pedal in 0.2 s.
+  brake_pedal: [[0, 0], [2.0, 0], [2.2, 1.0]]   # full pedal in 0.2 s (150 bar in the master cylinder)
   steering: {mode: hold_heading}
 # smoothing: the law's boundary layer sat(x / 0.5 m/s) instead of its 30 Hz low-pass on sign(x)
 # (docs/brakes.md, "The adaptive SMC through the modulator"): inside the layer the law is
@@ -50,27 +52,52 @@ sensors:   # what the ECU sees (as scenarios/sensors/, docs/sensors.md)
   accel: {noise: 0.05, bias: 0.02}   # m/s^2 rms noise, bias
   lateral: {noise: 0.05}
   yaw_rate: {noise: 0.002}
-  # The sedan pitches 4.8e-3 rad per m/s^2 of deceleration (scenarios/sensors/car-wet-adaptive-smc.yaml).
-  # Its pitch mode (1.35 Hz, damping 0.36), the coasting forces that do not pitch it and the
-  # confirmation over 3 tire relaxation lengths (0.3 m): scenarios/sensors/car-wet-adaptive-smc.yaml.
-  estimator: {type: fusion, pitch_gradient: 4.8e-3, pitch_frequency: 1.35, pitch_damping: 0.36, coast_rolling: 0.0553, coast_drag: 3.03e-4, confirm_travel: 0.3}
+  # The estimator set of scenarios/sensors/ (est5: every term from the sedan's parameters, the same
+  # on every road; copied from scenarios/sensors/car-wet-adaptive-smc.yaml, docs/sensors.md "Every seed (est5)"):
+  # The sedan's pitch (docs/sensors.md, "The pitch model, derived"): the load transfer m h = 825 N m per
+  # m/s^2 on the pitch stiffness 2 k (a^2 + b^2) = 2 x 23551 N/m x (1.2^2 + 1.5^2) m^2 = 1.738e5 N m/rad
+  # (spring and tire in series) less the weight's moment m g h = 8093 N m/rad (the CG moves forward over
+  # the ground as the body pitches): k_p = 825 / 1.657e5 = 4.98e-3 rad per m/s^2; on I_yy = 2400 kg m^2
+  # sqrt(1.657e5 / 2400) = 8.31 rad/s, 1.32 Hz; the dampers 2 c (a^2 + b^2) = 14760 N m s/rad: damping
+  # ratio 14760 / (2 sqrt(1.657e5 x 2400)) = 0.37. The suspension line pitches with the body: each spring
+  # also takes H theta of the horizontal force H = F_z A / g through its joint, which stiffens the pitch by
+  # 1 + k_p s A (A / g + e): s = k / k_spring = 23551 / 26000 = 0.906, e = (b - a) / (2 h) = 0.3 / 1.1 =
+  # 0.273 (4.6 % at 0.9 g, 0.4 % at 0.2 g). The accelerometer's axis pitches too: a = (f_x + g sin theta) / cos theta.
+  # Coasting forces that do not pitch it: drag at the centre of mass (c_air / m = 0.40 / 1500 = 2.67e-4 1/m),
+  # and of the rolling resistance (c1 + c2 v^2) g, at the axle, the share r / h = 0.31 / 0.55 = 0.564:
+  # 0.01 x 9.81 x 0.564 = 0.0553 m/s^2 and 2.67e-4 + 6.5e-6 x 9.81 x 0.564 = 3.03e-4 1/m.
+  # A released tire's overshoot of the ground speed relaxes over a few relaxation lengths (the preset's
+  # sigma = 0.1 m): a wheel above the estimate confirms it only after 3 sigma = 0.3 m of travel as well as 20 ms.
+  # Rolling freely the fastest (rear) wheel carries its rolling resistance less its spin-down,
+  # (0.01 + 6.5e-6 x 27.4^2) x 3220 N - 1.1 x 0.33 / 0.31^2 = 44.1 N on the slip stiffness 19 x 3220 N:
+  # roll_slip 7.2e-4; the offset at the pedal is the least-squares slope over the last 1.5 s of the roll
+  # (the first 0.5 s, where the simulated car settles, left out).
+  estimator: {type: fusion, pitch_gradient: 4.98e-3, pitch_frequency: 1.32, pitch_damping: 0.37, pitch_spring_share: 0.906, pitch_load_balance: 0.273, pitch_tilt: true, coast_rolling: 0.0553, coast_drag: 3.03e-4, confirm_travel: 0.3, roll_slip: 7.2e-4, roll_fit: 1.5}
 sim: {duration: 15, stop_speed: 0.5}
 expect:
+  # The pedal comes at v_b = 27.10 m/s, x_b = 54.88 m: 2 s of coasting from 27.78 m/s,
+  # (m + 4 I / r^2) dv/dt = -(0.40 v^2 + (0.01 + 6.5e-6 v^2) m g), m = 1500 kg, I = 1.1 kg m^2, r = 0.31 m
+  # (the run: 27.106 m/s, 54.880 m). stopping_distance_m counts from there (x at the stop minus x_b, docs/metrics.md).
   # The modulator (defaults, docs/brakes.md): the wheel pressure follows the master cylinder
   # through the inlet orifice, at most 2 sqrt(150 bar) / k_in = 97 ms plus the 3 ms valve delay
-  # behind it: at most 0.1 s x 27.8 m/s = 2.8 m more than the torque actuator's stop.
-  # Friction bound: nothing stops shorter than v0^2 / (2 (mu g + drag + rolling)) = 74.1 m.
+  # behind it: at most 0.1 s x 27.1 m/s = 2.7 m more than the torque actuator's stop.
+  # Friction bound: nothing stops shorter than v_b^2 / (2 (mu g + drag + rolling)) = 27.10^2 / (2 (4.905 + 0.3)) = 70.5 m
+  # (drag and rolling <= 0.3 m/s^2 over the stop: 0.01 g + (0.40 / 1500 + 6.5e-6 g) v_b^2 / 2 = 0.22).
   # Upper: with real sensing an ABS must still not be worse than locking every wheel (the
-  # preset's locked F(1) = 0.80 of the peak, as scenarios/sensors/): v0^2 / (2 x 0.80 x 0.5 g)
-  # = 98.3 m, plus 2.8 m of pedal ramp and 2.8 m of build = 103.9 m.
+  # preset's locked F(1) = 0.80 of the peak, as scenarios/sensors/; drag left out): v_b^2 / (2 x 0.80 x 0.5 g)
+  # = 93.6 m, plus 0.1 s x v_b = 2.7 m of pedal ramp and 2.7 m of build = 99.00 m -> 99.0 m.
   # Met since lambda_d and boundary_layer_travel (82.4 m, sensors.seed 1-4: 82.3-82.5 m; 111.8 m
   # before, beyond this bound: the free-rolling trap above; docs/brakes.md).
   # max: issue 12's figure, 5 % over the ideal stop at the tire's friction at the reference slip
-  # (docs/brakes.md): v0^2 / (2 (F(s_d) mu g + a_res)), F(0.12 / 0.5 = 0.24) = 0.986 of the peak (Pacejka similarity), mu 0.5,
-  # a_res = 0.055 + 3.03e-4 v0^2 / 2 = 0.172 m/s^2 (rolling and drag over the stop): a = 5.01 m/s^2,
-  # 77.1 m, x 1.05 = 80.9 m (tighter than the locked-wheel 103.9 m above; met since hold_speed).
-  stopping_distance_m: {min: 74.1, max: 80.9}
+  # (docs/brakes.md): v_b^2 / (2 (F(s_d) mu g + a_res)), F(0.12 / 0.5 = 0.24) = 0.986 of the peak (Pacejka similarity), mu 0.5,
+  # a_res = 0.055 + 3.03e-4 v_b^2 / 2 = 0.166 m/s^2 (rolling and drag over the stop): a = 5.003 m/s^2,
+  # 73.40 m, x 1.05 = 77.07 -> 77.1 m (tighter than the locked-wheel 99.0 m above; met since hold_speed).
+  stopping_distance_m: {min: 70.5, max: 77.1}
   # No wheel may lock while its law is active (v* > 2 m/s): what an ABS is for.
   lock_time_active_s: {max: 0.0}
   # A uniform road and a driver holding the heading: nothing turns the car (as the torque twin).
   heading_change_rad: {max: 0.02}
+  # Issue 12's figure: v_ref within 3 % of the true speed above 5 km/h (a 3 % speed error is a slip
+  # error of 0.03, the whole width of the slip band a law is asked to hold; docs/sensors.md, "Figures").
+  # est5's estimator and the 2 s roll: 0.11-1.12 % over sensors.seed 1-8 (7.01 % at most before, wet). CTest sensors/seed_robustness asserts it for seeds 1-8.
+  vref_max_error: {max: 0.03}
