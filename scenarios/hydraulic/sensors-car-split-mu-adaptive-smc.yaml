@@ -88,5 +88,5 @@ expect:
   lock_time_active_s: {max: 0.0}
   # Friction: a <= (0.2 + 1.0) / 2 g + 0.3 -> s >= 27.10^2 / (2 x 6.186) = 59.36 -> 59.3 m. Upper: the ideal split stop
   # 27.10^2 / (2 x 0.6 g) = 62.39 m at ECE R13-H's utilisation 0.75 (83.18 m), + 2.7 m ramp + 2.7 m build = 88.60 -> 88.7 m.
-  # Met since the estimator's pitch model (92.1 m, 20 Dec 2026; 98.6 m before, docs/brakes.md).
+  # Met since the estimator's pitch model (92.1 m with the 0.5 s roll, 20 Dec 2026; 98.6 m before, docs/brakes.md).
   stopping_distance_m: {min: 59.3, max: 88.7}

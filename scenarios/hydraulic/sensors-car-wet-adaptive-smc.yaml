@@ -86,7 +86,7 @@ expect:
   # Upper: with real sensing an ABS must still not be worse than locking every wheel (the
   # preset's locked F(1) = 0.80 of the peak, as scenarios/sensors/; drag left out): v_b^2 / (2 x 0.80 x 0.5 g)
   # = 93.6 m, plus 0.1 s x v_b = 2.7 m of pedal ramp and 2.7 m of build = 99.00 m -> 99.0 m.
-  # Met since lambda_d and boundary_layer_travel (82.4 m, sensors.seed 1-4: 82.3-82.5 m; 111.8 m
+  # Met since lambda_d and boundary_layer_travel (0.5 s roll: 82.4 m, sensors.seed 1-4: 82.3-82.5 m; 111.8 m
   # before, beyond this bound: the free-rolling trap above; docs/brakes.md).
   # max: issue 12's figure, 5 % over the ideal stop at the tire's friction at the reference slip
   # (docs/brakes.md): v_b^2 / (2 (F(s_d) mu g + a_res)), F(0.12 / 0.5 = 0.24) = 0.986 of the peak (Pacejka similarity), mu 0.5,
