@@ -628,6 +628,8 @@ struct ParsedScenario::Impl {
   Scenario load(const std::vector<Override>& overrides, bool remember) const;
   void remember_checked(const std::vector<Override>& overrides, const KeyTrace& trace, const Scenario& sc, const YAML::Node& tree,
                         const std::set<std::string>& created) const;
+  // known_valid(); out: also the scenario a load would give (see there).
+  bool patch(const std::vector<Override>& overrides, std::optional<Scenario>* out) const;
 };
 
 namespace {
@@ -783,11 +785,26 @@ void ParsedScenario::Impl::remember_checked(const std::vector<Override>& overrid
     for (std::size_t j = 0; usable && j < overrides.size(); ++j)
       usable = i == j || (overrides[i].path != overrides[j].path && overrides[j].path.rfind(overrides[i].path + ".", 0) != 0);
   if (!usable) return;
-  checked = Checked{overrides, trace.keys, trace.rule_sections, sc, tree, created};
+  // Reset, then built anew: an assignment to the old reference would assign its
+  // YAML::Node, and yaml-cpp's operator= makes the node it shares with a kept work
+  // tree refer to the new tree (that list's next load would read the other list's).
+  checked.reset();
+  checked.emplace(Checked{overrides, trace.keys, trace.rule_sections, sc, tree, created});
 }
 
-bool ParsedScenario::known_valid(const std::vector<Override>& overrides) const {
-  const Impl& m = *impl_;
+bool ParsedScenario::known_valid(const std::vector<Override>& overrides) const { return impl_->patch(overrides, nullptr); }
+
+// known_valid(); where it is true and no changed key is below `controller` (its
+// section is copied into the rear axle's and has setters that write other fields),
+// also the scenario a load gives (load() and check_load() give it: a sweep's runs
+// after the first in a worker, docs/campaigns.md): the reference with the new numbers, the rules' one
+// derived value (the quarter car's default wheel mass: recheck_rules), then what
+// read_applied does after the keys, in its order: derive() (every value it writes is
+// computed from keys, none from its own output: run again on the reference it gives
+// the fresh values) and the quarter car's rear controller, a copy of the front's
+// (load_plugins' last line; a car has a preset and is never a reference).
+bool ParsedScenario::Impl::patch(const std::vector<Override>& overrides, std::optional<Scenario>* out) const {
+  const Impl& m = *this;
   std::unique_lock<std::mutex> lock(m.work_mutex, std::try_to_lock);
   if (!lock.owns_lock() || !m.checked) return false;
   Impl::Checked& c = *m.checked;
@@ -799,20 +816,27 @@ bool ParsedScenario::known_valid(const std::vector<Override>& overrides) const {
     if (overrides[i].value == c.applied[i].value) continue;
     const KeyTrace::Key& k = c.keys[i];
     if (!checkable_alone(k, c.rule_sections)) return false;
+    if (out && (k.path == "controller" || k.path.rfind("controller.", 0) == 0)) return false;
     const std::optional<double> v = parse_number(overrides[i].value);
     if (!v || !passes(k, *v)) return false;  // (the load gives the message)
     changed.emplace_back(i, *v);
   }
-  if (changed.empty()) return true;  // the overrides of the checked load
-  for (const auto& [i, v] : changed) store(c.sc, c.keys[i], v);
-  try {
-    const Reader r(m.file, overrides, c.created);
-    recheck_rules(r, c.tree, c.sc);
-  } catch (...) {
-    m.checked.reset();  // (its numbers are changed)
-    return false;
+  if (!changed.empty()) {
+    for (const auto& [i, v] : changed) store(c.sc, c.keys[i], v);
+    try {
+      const Reader r(m.file, overrides, c.created);
+      recheck_rules(r, c.tree, c.sc);
+    } catch (...) {
+      m.checked.reset();  // (its numbers are changed)
+      return false;
+    }
+    for (const auto& [i, v] : changed) c.applied[i].value = overrides[i].value;
   }
-  for (const auto& [i, v] : changed) c.applied[i].value = overrides[i].value;
+  if (out) {
+    Scenario& sc = out->emplace(c.sc);
+    derive(sc);
+    if (!sc.car()) sc.controller_rear = sc.controller;
+  }
   return true;
 }
 
@@ -842,6 +866,10 @@ Scenario ParsedScenario::check_load(const std::vector<Override>& overrides) cons
 
 Scenario ParsedScenario::Impl::load(const std::vector<Override>& overrides, bool remember) const {
   const Impl& m = *this;
+  {
+    std::optional<Scenario> sc;  // the last check's scenario with the new numbers (patch; it stays the reference)
+    if (m.patch(overrides, &sc) && sc) return std::move(*sc);
+  }
   bool fast = m.root.has_value();
   // (expect={}, a sweep's arm off, leaves no entry whose location could differ)
   for (const auto& o : overrides) fast = fast && (o.path != "expect" || o.value == "{}") && o.path.rfind("expect.", 0) != 0;

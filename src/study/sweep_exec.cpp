@@ -185,7 +185,11 @@ const std::vector<Override>& run_overrides(const WorkerContext& c, const RunSpec
   return ov;
 }
 
-Scenario load_run(const WorkerContext& c, const RunSpec& run) { return c.parsed.load(run_overrides(c, run)); }
+// The run's scenario. The worker's first run is loaded and kept as the reference; a
+// run whose overrides change only numbers that one check decides (known_valid) is
+// then the reference's scenario with the new numbers, without a load
+// (ParsedScenario::check_load, docs/campaigns.md: "The run without a load").
+Scenario load_run(const WorkerContext& c, const RunSpec& run) { return c.parsed.check_load(run_overrides(c, run)); }
 
 // Check one run in the worker: its scenario loads and validates; what it may write.
 // A run whose overrides change only numbers from the run checked before, each of a

@@ -108,7 +108,7 @@ RowSource::RowSource(const Manifest& m, std::vector<std::string> dirs) : m_(m), 
 
 RowSource::~RowSource() = default;
 
-void RowSource::for_each(const std::function<void(const MergedRow&)>& f) {
+void RowSource::for_each(const std::function<void(const MergedRow&)>& f, bool with_metrics) {
   if (!reader_) {
     for (const auto& r : m_.runs) f(folder_row(r, dirs_));
     return;
@@ -122,7 +122,7 @@ void RowSource::for_each(const std::function<void(const MergedRow&)>& f) {
     if (auto s = reader_->get(i, row.run.id)) {
       row.status = s->status;
       row.error = s->error;
-      if (s->status != "error")
+      if (s->status != "error" && with_metrics)
         for (std::size_t k = 0; k < names.size(); ++k)
           row.metrics[names[k]] = k < s->metrics.size() && s->metrics[k] ? io::shortest(*s->metrics[k]) : std::string();
     } else {
@@ -177,7 +177,7 @@ std::string sweep_csv(const Manifest& m, const std::vector<MergedRow>& rows) {
 
 SweepCounts count_rows(RowSource& src) {
   SweepCounts c;
-  src.for_each([&](const MergedRow& r) { count(c, r); });
+  src.for_each([&](const MergedRow& r) { count(c, r); }, false);  // (the status alone)
   return c;
 }
 

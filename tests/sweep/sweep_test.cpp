@@ -623,6 +623,107 @@ TEST(SweepParsedScenario, KnownValidOnlyWhereTheLoadSucceeds) {
                        {dt("0.001", "1.0"), true}});
 }
 
+// A sweep's run without a load (ParsedScenario::load after check_load): a worker checks its runs
+// (check_load, known_valid), then runs them one after another; a run whose numbers
+// alone changed is the reference's scenario with the new numbers and its derived
+// values computed again. Each must give the same run as the load from the text
+// (summary.json of a short run): keys that derive() reads (the mass into the law's
+// model, the brake torque limit, the hydraulic gain, a table tire), the default wheel
+// mass (0.1 of the mass), a friction schedule's constant, the step, sensors; a
+// controller key (never patched), bad values in between (the load's message).
+// `quick`: the check pass's known_valid() answered, so the run pass patches it.
+void run_like_a_worker(const std::string& text, const std::string& file, const std::vector<QuickCase>& cases) {
+  const ParsedScenario p(text, file);
+  for (const auto& c : cases) {  // the check pass
+    std::string label;
+    for (const auto& o : c.ov) label += o.path + "=" + o.value + " ";
+    const bool quick = p.known_valid(c.ov);
+    EXPECT_EQ(quick, c.quick) << "check: " << label;
+    if (!quick) {
+      try {
+        (void)p.check_load(c.ov);
+      } catch (const ScenarioError&) {
+      }
+    }
+  }
+  for (const auto& c : cases) {  // the run pass, after the checks, as a worker runs
+    std::string label;
+    for (const auto& o : c.ov) label += o.path + "=" + o.value + " ";
+    const std::string want = outcome([&] { return load_scenario_text(text, file, c.ov); });
+    EXPECT_EQ(outcome([&] { return p.load(c.ov); }), want) << "run: " << label;
+    if (c.quick) {
+      EXPECT_EQ(want.substr(0, 3), "ok ") << "run: " << label;  // (a run, not two equal messages)
+    }
+  }
+}
+
+// The paper's text with another controller section.
+std::string with_controller(const std::string& text, const std::string& section) {
+  const std::size_t from = text.find("controller:\n"), to = text.find("sim:\n");
+  return text.substr(0, from) + section + text.substr(to);
+}
+
+TEST(SweepParsedScenario, PatchedRunsEqualLoadsFromTheText) {
+  const std::string paper = "scenarios/paper/elhadri-braking.yaml";
+  auto run = [](const char* mass, const char* mu, const char* dt = "0.001") {
+    return std::vector<Override>{{"sim.duration", "0.6"}, {"vehicle.mass", mass}, {"road.mu", mu}, {"sim.dt", dt}};
+  };
+  run_like_a_worker(text_of(paper), paper,
+                    {{run("400", "0.5"), false},
+                     {run("372.25", "0.41"), true},
+                     {run("-3", "0.41"), false},  // bad: the load's message, in both passes
+                     {run("449.875", "0.9"), true},
+                     {run("449.875", "0.9", "0.0005"), true},
+                     {run("355", "[[0, 0.5], [0.3, 0.9]]"), false},
+                     {run("355", "0.3"), false},
+                     {run("150", "0.3"), true},  // the default wheel mass 0.1 m: 15 kg
+                     {run("420", "0.7"), true}});
+  // The derived values of the baselines and the brakes: the torque limit and the
+  // hydraulic modulator's gain (full torque / max_pressure) of the rule-based ABS.
+  auto rb = [](const char* torque, const char* pressure, const char* mass) {
+    return std::vector<Override>{{"sim.duration", "0.6"}, {"vehicle.max_brake_torque", torque},
+                                 {"brakes.hydraulic.max_pressure", pressure}, {"vehicle.mass", mass}};
+  };
+  const std::string rb_text =
+      with_controller(text_of(paper), "controller:\n  type: rule_based\n  slip_ref: 0.15\n  rate: 1000\nbrakes: {actuator: hydraulic}\n");
+  run_like_a_worker(rb_text, paper,
+                    {{rb("3000", "1.2e7", "400"), false},
+                     {rb("2200", "1.2e7", "400"), true},
+                     {rb("2200", "0.8e7", "380"), false},  // the brakes' section has a rule: loaded
+                     {rb("4000", "0.8e7", "420"), true}});
+  // A controller key (bang-bang's): checked alone, but never patched for a run.
+  auto bb = [](const char* mass, const char* rate) {
+    return std::vector<Override>{{"sim.duration", "0.6"}, {"vehicle.mass", mass}, {"controller.torque_rate", rate}};
+  };
+  const std::string bb_text =
+      with_controller(text_of(paper), "controller:\n  type: bang_bang\n  slip_ref: 0.15\n  rate: 1000\n  torque_rate: 2e4\n");
+  run_like_a_worker(bb_text, paper, {{bb("400", "2e4"), false}, {bb("380", "2e4"), true}, {bb("380", "3e4"), true}, {bb("390", "3e4"), true}});
+  // --compare: the arm off (two more paths) between the runs, each list its own
+  // reference in turn (the kept trees of both lists must stay as they were).
+  auto arm = [](const char* mass, const char* mu, bool off) {
+    std::vector<Override> o{{"sim.duration", "0.6"}, {"road.mu", mu}, {"vehicle.mass", mass}};
+    if (off) o.push_back({"controller.type", "none"}), o.push_back({"expect", "{}"});
+    return o;
+  };
+  run_like_a_worker(text_of(paper), paper,
+                    {{arm("350", "0.3", true), false},
+                     {arm("350", "0.3", false), false},
+                     {arm("450", "0.3", true), false},
+                     {arm("450", "0.3", false), false},
+                     {arm("350", "0.6", true), false},
+                     {arm("350", "0.6", false), false}});
+  const std::string table = "scenarios/paper/elhadri-braking-table.yaml";
+  run_like_a_worker(text_of(table), table,
+                    {{{{"sim.duration", "0.6"}, {"vehicle.mass", "400"}}, false},
+                     {{{"sim.duration", "0.6"}, {"vehicle.mass", "361"}}, true},
+                     {{{"sim.duration", "0.7"}, {"vehicle.mass", "377"}}, true}});
+  const std::string sensors = "scenarios/sensors/paper-48-teeth.yaml";
+  auto sn = [](const char* noise, const char* mass) {
+    return std::vector<Override>{{"sim.duration", "0.6"}, {"sensors.accel.noise", noise}, {"vehicle.mass", mass}};
+  };
+  run_like_a_worker(text_of(sensors), sensors, {{sn("0.05", "400"), false}, {sn("0.1", "390"), true}, {sn("0.02", "410"), true}});
+}
+
 TEST(SweepParsedScenario, CarsWithPresetsAndBadTextsToo) {
   const std::string car = "scenarios/car/straight-dry-abs.yaml";
   same(text_of(car), car,

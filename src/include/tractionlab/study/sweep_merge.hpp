@@ -32,7 +32,9 @@ class RowSource {
  public:
   RowSource(const Manifest& m, std::vector<std::string> dirs);
   ~RowSource();
-  void for_each(const std::function<void(const MergedRow&)>& f);
+  /// Each run of the manifest, in order. with_metrics false: the store's rows without
+  /// their metrics' text (the id, values, status and error as with it): a count's pass.
+  void for_each(const std::function<void(const MergedRow&)>& f, bool with_metrics = true);
   const Manifest& manifest() const { return m_; }
 
  private:
