@@ -6,6 +6,8 @@
 #include <numbers>
 #include <optional>
 
+#include "low_speed_hold.hpp"
+
 namespace tl::ctrl {
 namespace {
 
@@ -147,8 +149,7 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
     // of the wheel-tire mode's period and the sensed slip is aliased; the law then holds a brake
     // it learned while it could see, below the tire's capacity, instead of modulating on it.
     // Latched: the aliased wheel speed cannot switch it back. mu_hat and d_hat are frozen.
-    if (!st_.holding && vstar < *p_.hold_speed && st_.brake_mean > 0.0) st_.holding = true;
-    if (st_.holding) {
+    if (hold_engaged(st_.holding, st_.brake_mean, vstar, *p_.hold_speed)) {
       const double capacity = st_.mu_hat * hat_.mass * hat_.gravity * hat_.wheel_radius;
       out.brake_torque = std::clamp(std::min({p_.hold_fraction * st_.brake_mean, capacity, m.brake_demand}), 0.0,
                                     p_.max_brake_torque);
@@ -211,10 +212,8 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
   if (phase == Phase::Braking) {
     // T = T_b + u (eq. 15): the brake carries T_b + u; brakes only retard.
     out.brake_torque = std::clamp(m.brake_demand - uf, 0.0, p_.max_brake_torque);
-    if (p_.hold_speed) {  // the mean brake the hold learns (exponential, time constant hold_window)
-      const double a = std::min(dt / p_.hold_window, 1.0);
-      st_.brake_mean = st_.brake_mean > 0.0 ? st_.brake_mean + a * (out.brake_torque - st_.brake_mean) : out.brake_torque;
-    }
+    if (p_.hold_speed)  // the mean brake the hold learns (exponential, time constant hold_window)
+      hold_learn(st_.brake_mean, out.brake_torque, dt, p_.hold_window);
   } else {
     // T = u (eq. 17): the engine torque is cut to u (never above the driver's
     // demand); a negative u is applied by the brake.
