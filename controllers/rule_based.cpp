@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hand_back.hpp"
+#include "low_speed_hold.hpp"
 
 namespace tl::ctrl {
 
@@ -53,6 +54,7 @@ WheelCommand RuleBasedAbs::update(const WheelMeasurement& m, double dt) {
     const double k = p_.accel_filter_time > 0.0 ? 1.0 - std::exp(-dt / p_.accel_filter_time) : 1.0;
     st_.wheel_accel += k * (raw - st_.wheel_accel);
   }
+  const bool rising = st_.has_prev && m.wheel_speed > st_.prev_wheel_speed;  // the reading rises: the wheel recovers
   st_.prev_wheel_speed = m.wheel_speed;
   st_.has_prev = true;
 
@@ -70,6 +72,9 @@ WheelCommand RuleBasedAbs::update(const WheelMeasurement& m, double dt) {
     st_.phase = AbsCyclePhase::Build;
     st_.time_in_phase = 0.0;
     st_.cycles = 0;
+    st_.brake_mean = 0.0;
+    st_.holding = false;
+    st_.hold_dump = false;
     st_.torque = cap;
     out.brake_torque = cap;
     return out;
@@ -79,6 +84,19 @@ WheelCommand RuleBasedAbs::update(const WheelMeasurement& m, double dt) {
   const double aw = st_.wheel_accel;
   double s = (m.v - m.wheel_speed) / vstar;  // eq. (6), measured
   if (p_.speed_error) s += *p_.speed_error / vstar;  // the estimate's error band
+  // The hold starts only with the wheel recovering (its reading rising) and under 2 lambda, never
+  // mid-dip in a cycle: on snow a wheel deep in slip gets less from the tire than the held brake.
+  if (p_.hold_speed &&
+      hold_engaged(st_.holding, st_.brake_mean, vstar, *p_.hold_speed, rising && s < 2.0 * p_.slip_threshold)) {
+    // Low-speed hold (docs/brakes.md, "The baselines through real sensing"): below v_hold the
+    // sensed slip and a_w are aliased by the ring; hold a fraction of the brake learned above it
+    // (valves: as a torque request, which the modulator's inner pressure loop holds).
+    const double lambda = p_.slip_threshold;
+    st_.torque = std::min(held_brake(st_.brake_mean, st_.hold_dump, p_.hold_fraction, s, 2.0 * lambda, lambda), cap);
+    regulating(out, cap);
+    return out;
+  }
+
   const bool decel = aw < -p_.decel_threshold;      // the -a signal
   const bool accel = aw > p_.accel_threshold;       // the +a signal
   const bool accel_high = aw > p_.accel_threshold_high;  // the +A signal
@@ -148,6 +166,7 @@ WheelCommand RuleBasedAbs::update(const WheelMeasurement& m, double dt) {
     }
     st_.time_in_phase += dt;
     st_.torque = p_.brake_gain * m.brake_pressure;  // what the wheel cylinder applies
+    if (p_.hold_speed) hold_learn(st_.brake_mean, st_.torque, dt, p_.hold_window);
     out.valve = valve;
     regulating(out, cap);
     return out;
@@ -164,6 +183,7 @@ WheelCommand RuleBasedAbs::update(const WheelMeasurement& m, double dt) {
     case P::HoldHigh: rate = 0.0; break;
   }
   st_.torque = std::clamp(st_.torque + rate * dt, 0.0, cap);
+  if (p_.hold_speed) hold_learn(st_.brake_mean, st_.torque, dt, p_.hold_window);
   st_.time_in_phase += dt;
   regulating(out, cap);
   return out;

@@ -48,6 +48,17 @@ struct BangBangParams {
   /// The reference speed's error band e, m/s: the slip is read as s + e / v* (an estimate e low
   /// under-reads the slip by about e / v, which grows at low speed); unset: s.
   std::optional<double> speed_error;
+  /// Braking: the low-speed hold speed v_hold, m/s. Once the sensed v* is below it, on the first
+  /// tick with the wheel recovering (the reading rising) and the sensed slip under 2 s_ref, the law
+  /// stops modulating (the ring's edge period is then a large part of the wheel-tire mode's
+  /// period and the slip it reads is aliased) and holds the brake at hold_fraction times the
+  /// mean brake it applied over the last hold_window above it, latched until the law lets go
+  /// (the demand released or v* < min_speed); still active. While holding, a sensed slip above
+  /// 2 s_ref dumps (0 N m) until it is under s_ref and lowers the mean by hold_fraction (a held
+  /// brake above what the tire gives). Unset: no hold (exactly as above).
+  std::optional<double> hold_speed;
+  double hold_fraction = 0.85;  ///< fraction of the learned mean brake that is held, 1 (with hold_speed)
+  double hold_window = 0.5;     ///< time constant of the learned mean brake, s (with hold_speed): one limit cycle on snow
 };
 
 /// The scenario keys of this law (controller.type: bang_bang), for the loader, the
@@ -61,6 +72,12 @@ void describe(V& v, BangBangParams& p) {
   v.positive("rate_speed", p.rate_speed, "m/s", "v_R: below it R is scheduled as R (v* / v_R)^2; unset: R at every speed");
   v.flag("latch_hand_back", p.latch_hand_back, "below min_speed the law stays off until the brake demand is released");
   v.positive("speed_error", p.speed_error, "m/s", "the reference speed's error band e: the law reads the slip as s + e / v*; unset: s");
+  v.positive("hold_speed", p.hold_speed, "m/s",
+             "braking: below this v*, from a tick with the wheel recovering under 2 s_ref, hold the brake at "
+             "hold_fraction of its mean over the last hold_window instead of modulating on the aliased sensed "
+             "slip (a slip above 2 s_ref then dumps and steps the mean down); unset: no hold");
+  v.open("hold_fraction", p.hold_fraction, 0.0, 1.0, "1", "fraction of the learned mean brake held below hold_speed");
+  v.positive("hold_window", p.hold_window, "s", "time constant of the learned mean brake (with hold_speed)");
 }
 
 /// The evolving state, apart from the parameters.
@@ -68,6 +85,11 @@ struct BangBangState {
   double valve = 0.0;   ///< c, lagged valve command, 1, in [-1, 1] (+1 build, -1 release)
   double torque = 0.0;  ///< T, the brake torque the valve lets through, N m
   bool handed_back = false;  ///< latch_hand_back: fell below min_speed in this brake application
+  double brake_mean = 0.0;  ///< hold_speed: mean brake applied above hold_speed, N m
+  bool holding = false;     ///< hold_speed: below it, the brake is held
+  bool hold_dump = false;   ///< hold_speed: holding, and dumping after a slip above 2 lambda (s_ref)
+  double prev_wheel_speed = 0.0;  ///< hold_speed: r w of the last active tick, m/s
+  bool has_prev = false;    ///< hold_speed: a previous active sample exists
   bool active = false;  ///< regulating on the last tick
 };
 

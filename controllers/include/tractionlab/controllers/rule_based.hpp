@@ -96,6 +96,17 @@ struct RuleBasedAbsParams {
   /// The reference speed's error band e, m/s: the slip is read as s + e / v* (an estimate e low
   /// under-reads the slip by about e / v, which grows at low speed); unset: s.
   std::optional<double> speed_error;
+  /// Braking: the low-speed hold speed v_hold, m/s. Once the sensed v* is below it, on the first
+  /// tick with the wheel recovering (the reading rising) and the sensed slip under 2 lambda, the law
+  /// stops modulating (the ring's edge period is then a large part of the wheel-tire mode's
+  /// period and the slip it reads is aliased) and holds the brake at hold_fraction times the
+  /// mean brake it applied over the last hold_window above it, latched until the law lets go
+  /// (the demand released or v* < min_speed); still active. While holding, a sensed slip above
+  /// 2 lambda dumps (0 N m) until it is under lambda and lowers the mean by hold_fraction (a held
+  /// brake above what the tire gives). Unset: no hold (exactly as above).
+  std::optional<double> hold_speed;
+  double hold_fraction = 0.85;  ///< fraction of the learned mean brake that is held, 1 (with hold_speed)
+  double hold_window = 0.5;     ///< time constant of the learned mean brake, s (with hold_speed): one limit cycle on snow
 };
 
 /// The scenario keys of this law (controller.type: rule_based); see bang_bang.hpp.
@@ -117,6 +128,12 @@ void describe(V& v, RuleBasedAbsParams& p) {
              "hydraulic: phases 1 and 5 build fast only below this fraction of the pressure of the last release; unset: none");
   v.flag("latch_hand_back", p.latch_hand_back, "below min_speed the law stays off until the brake demand is released");
   v.positive("speed_error", p.speed_error, "m/s", "the reference speed's error band e: the law reads the slip as s + e / v*; unset: s");
+  v.positive("hold_speed", p.hold_speed, "m/s",
+             "braking: below this v*, from a tick with the wheel recovering under 2 lambda, hold the brake at "
+             "hold_fraction of its mean over the last hold_window instead of modulating on the aliased sensed "
+             "slip (a slip above 2 lambda then dumps and steps the mean down); unset: no hold");
+  v.open("hold_fraction", p.hold_fraction, 0.0, 1.0, "1", "fraction of the learned mean brake held below hold_speed");
+  v.positive("hold_window", p.hold_window, "s", "time constant of the learned mean brake (with hold_speed)");
   // A cross-field rule: blames the first of its keys the section gives (at that key).
   v.rule({"accel_threshold_high", "accel_threshold"}, true, [&] { return p.accel_threshold_high > p.accel_threshold; },
          "'{P}.accel_threshold_high' (+A) must exceed accel_threshold (+a)");
@@ -138,6 +155,9 @@ struct RuleBasedAbsState {
   double since_change = 0.0;   ///< tooth_length: time since the reading last changed, s
   double release_pressure = 0.0;  ///< build_limit: wheel-cylinder pressure when the last release began, Pa
   bool handed_back = false;  ///< latch_hand_back: fell below min_speed in this brake application
+  double brake_mean = 0.0;  ///< hold_speed: mean brake applied above hold_speed, N m
+  bool holding = false;     ///< hold_speed: below it, the brake is held
+  bool hold_dump = false;   ///< hold_speed: holding, and dumping after a slip above 2 lambda (s_ref)
   bool active = false;         ///< regulating on the last tick
   int cycles = 0;              ///< releases started since the last activation
 };
