@@ -106,17 +106,9 @@ if(BUILD_TESTING)
   # Known failures: a scenario whose physical bound the model does not meet yet (named
   # with the metric that fails, and in the scenario's comment). Its test passes only
   # while exactly that bound fails; once it holds, the test fails and the entry goes.
-  set(TL_KNOWN_FAILURES
-      # issue 12, real sensing + the hydraulic modulator (docs/brakes.md, "Real sensors and
-      # the modulator"): wheels lock while the law is active
-      "hydraulic/sensors-car-wet-rule-based=lock_time_active_s"
-      "hydraulic/sensors-car-dry-rule-based=lock_time_active_s"
-      "hydraulic/sensors-car-split-mu-rule-based=lock_time_active_s"
-      "hydraulic/sensors-car-mu-jump-rule-based=lock_time_active_s"
-      "hydraulic/sensors-car-wet-bang-bang=lock_time_active_s"
-      "hydraulic/sensors-car-dry-bang-bang=lock_time_active_s"
-      "hydraulic/sensors-car-split-mu-bang-bang=lock_time_active_s"
-      "hydraulic/sensors-car-mu-jump-bang-bang=lock_time_active_s")
+  # Scenarios that pass only while exactly the named bound fails ("NAME=metric"): none today
+  # (issue 12's baseline locks through real sensing were the last; docs/brakes.md).
+  set(TL_KNOWN_FAILURES)
   foreach(scn IN LISTS TL_SCENARIOS)
     file(RELATIVE_PATH rel "${CMAKE_CURRENT_SOURCE_DIR}/scenarios" "${scn}")
     string(REGEX REPLACE "\\.yaml$" "" name "${rel}")

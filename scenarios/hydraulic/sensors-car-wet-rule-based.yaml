@@ -13,7 +13,16 @@ initial: {speed_kmh: 100}
 driver:
   brake_pedal: [[0, 0], [0.5, 0], [0.7, 1.0]]   # full pedal in 0.2 s (150 bar in the master cylinder)
   steering: {mode: hold_heading}
-controller: {type: rule_based, slip_ref: 0.12, decel_threshold: 50, min_speed: 2.0}   # ABS hands back to the driver below 2 m/s
+# Low-speed hold (docs/brakes.md, "The baselines through real sensing"): below hold_speed the
+# law holds hold_fraction (0.85, the default: as adaptive_smc's, measured there) of the mean brake
+# it applied over hold_window (0.5 s, the default: one limit cycle of the slowest cycle, the rear
+# wheels' on snow, measured 0.45 s; over whole cycles the mean brake is the mean tire torque, at
+# most the peak). hold_speed 8 m/s: measured, above the highest speed a cycle locked at without it
+# (6.8 m/s, seeds 1-8, dry/wet/split-mu/mu-jump, today's and the 2 s-roll estimator setup) plus
+# the wait for the wheel's next recovery; adaptive_smc's 3 x 40 Hz x 0.0406 m = 4.9 m/s is for a
+# law that does not smooth the ring's reading (this one reads it through the 10 ms ECU filter).
+# latch_hand_back: below min_speed the law stays off for the rest of the stop (production ABS).
+controller: {type: rule_based, slip_ref: 0.12, decel_threshold: 50, min_speed: 2.0, hold_speed: 8, latch_hand_back: true}   # ABS hands back to the driver below 2 m/s
 brakes: {actuator: hydraulic}
 sensors:   # what the ECU sees (as scenarios/sensors/, docs/sensors.md)
   seed: 1
