@@ -173,7 +173,7 @@ TEST(Schema, AnotherControllersKeyNamesTheTypeItBelongsTo) {
   EXPECT_EQ(paper_error({"controller.type=bang_bang"}).rfind("", 0), 0u);
   const std::string e = paper_error({"controller.type=bang_bang", "controller.slip_ref=0.2"});
   // The paper scenario gives K: it belongs to adaptive_smc.
-  EXPECT_NE(e.find("'controller.K' belongs to type adaptive_smc (expected hydraulic_lag, torque_rate, hold_band, rate_speed, latch_hand_back, speed_error for bang_bang)"),
+  EXPECT_NE(e.find("'controller.K' belongs to type adaptive_smc (expected hydraulic_lag, torque_rate, hold_band, rate_speed, latch_hand_back, speed_error, hold_speed, hold_fraction, hold_window for bang_bang)"),
             std::string::npos) << e;
   // type none accepts every law's keys, so that a controller is switched off by one override.
   EXPECT_EQ(paper_error({"controller.type=none"}), "");
