@@ -138,6 +138,7 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
     st_.d_hat = 0.0;  // the lumped error of one phase's model is not the other's
     st_.brake_mean = 0.0;
     st_.holding = false;
+    st_.hold_dump = false;
   }
   st_.last_phase = phase;
   if (phase == Phase::Inactive) return out;
@@ -151,8 +152,14 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
     // Latched: the aliased wheel speed cannot switch it back. mu_hat and d_hat are frozen.
     if (hold_engaged(st_.holding, st_.brake_mean, vstar, *p_.hold_speed)) {
       const double capacity = st_.mu_hat * hat_.mass * hat_.gravity * hat_.wheel_radius;
-      out.brake_torque = std::clamp(std::min({p_.hold_fraction * st_.brake_mean, capacity, m.brake_demand}), 0.0,
-                                    p_.max_brake_torque);
+      // With hold_release_slip: a wheel running into lock under the held brake is released until
+      // it spins back up, and the level held from then on is hold_fraction lower (held_brake).
+      const double held =
+          p_.hold_release_slip
+              ? held_brake(st_.brake_mean, st_.hold_dump, p_.hold_fraction, (m.v - m.wheel_speed) / vstar,
+                           *p_.hold_release_slip, *p_.hold_release_slip)
+              : p_.hold_fraction * st_.brake_mean;
+      out.brake_torque = std::clamp(std::min({held, capacity, m.brake_demand}), 0.0, p_.max_brake_torque);
       out.phase = phase;
       out.slip_ref = s_d;
       out.mu_est = st_.mu_hat;

@@ -64,11 +64,9 @@ expect:
   # = 46.8 m, plus 0.1 s x v_b = 2.7 m of pedal ramp and 2.7 m of build = 52.21 m -> 52.3 m.
   stopping_distance_m: {min: 36.3, max: 52.3}
   # No wheel may lock while its law is active (v* > 2 m/s): what an ABS is for.
-  # Met with seed 1 since est5's estimator and the 2 s roll (21 Dec 2026), no longer a known failure;
-  # not met with the estimator's pitch model and the 0.5 s roll (0.057 s, 20 Dec 2026). By seed luck:
-  # seeds 2 and 7 do not lock either, seeds 3-6 and 8 lock 0.046-0.068 s while the law is active
-  # (docs/sensors.md, "The hydraulic scenarios with est5"); the laws' limit cycles make this
-  # sensitive to small changes.
+  # Met since the baselines' low-speed hold (the controller line above; docs/brakes.md, "The
+  # baselines through real sensing"): seeds 1-8 lock 0 s while active (before it, with est5's
+  # estimator and the 2 s roll, seeds 3-6 and 8 locked 0.046-0.068 s; docs/sensors.md).
   lock_time_active_s: {max: 0.0}
   # A uniform road and a driver holding the heading: nothing turns the car (as the torque twin).
   heading_change_rad: {max: 0.02}

@@ -61,9 +61,8 @@ expect:
   # too; docs/brakes.md, "Results"). Bound: one
   # release from the front's full 2500 N m at torque_rate takes 0.25 s, the dump 54 ms and the
   # delay 3 ms: locked longer than 0.31 s in all would mean the relay never released.
-  # NOT MET with real sensing: a wheel locks while the law is active (docs/brakes.md, "Real
-  # sensors and the modulator"). A known failure (issue 12): CTest passes this scenario only
-  # while exactly this bound fails (TL_KNOWN_FAILURES in CMakeLists.txt), so a fix shows.
+  # Met since the baselines' low-speed hold (the controller line above; docs/brakes.md, "The
+  # baselines through real sensing"), no longer a known failure: seeds 1-8 lock 0.174-0.180 s (the lock at the jump itself, 22 m/s, not at low speed) while active.
   lock_time_active_s: {max: 0.31}
   heading_change_rad: {max: 0.05}
   # The jump at x = 71 m: 71 - 54.88 = 16.1 m after the pedal, as 30 m was 30 - 13.85 = 16.2 m after it with the

@@ -63,9 +63,8 @@ expect:
   # (the run: 27.106 m/s, 54.880 m). stopping_distance_m counts from there (x at the stop minus x_b, docs/metrics.md).
   # No wheel may lock after the jump while the law is active: the modulator must dump the
   # dry-road pressure (up to 150 bar, 54 ms through the outlet) before the wheel stops.
-  # NOT MET with real sensing: a wheel locks while the law is active (docs/brakes.md, "Real
-  # sensors and the modulator"). A known failure (issue 12): CTest passes this scenario only
-  # while exactly this bound fails (TL_KNOWN_FAILURES in CMakeLists.txt), so a fix shows.
+  # Met since the baselines' low-speed hold (the controller line above; docs/brakes.md, "The
+  # baselines through real sensing"), no longer a known failure: seeds 1-8 lock 0 s while active.
   lock_time_active_s: {max: 0.0}
   heading_change_rad: {max: 0.05}
   # The jump at x = 71 m: 71 - 54.88 = 16.1 m after the pedal, as 30 m was 30 - 13.85 = 16.2 m after it with the

@@ -47,8 +47,18 @@ driver:
 #   at mu_hat F_z r): the mean sits at the reference slip, below the peak; 15 % covers the pitch's
 #   load change and the law's ripple (measured: 0.9 locks a wheel on snow or mu-jump for 1 of 8
 #   seeds at hold_speed 4-4.5 m/s, 0.85 at 4.5-5 m/s locks none of seeds 1-8 on the five roads).
-controller: {type: adaptive_smc, smoothing: boundary_layer, boundary_layer: 0.5, boundary_layer_travel: 0.12, lambda_d: 3.0e-3, regressor_floor_at_reference: true, slip_ref_speed: 3.0, adaptation_speed: 8.0, hold_speed: 5.0, hold_fraction: 0.85, slip_ref: 0.08, rear: {slip_ref: 0.04}, min_speed: 2.0}
-brakes: {actuator: hydraulic}
+# - hold_release_slip = 0.5: during the hold a sensed slip above 0.5 is a wheel running into lock
+#   under a held brake the tire no longer carries (a load or a friction the learned mean did not
+#   see), not the ring's aliasing: on wheels that do not lock the sensed slip stays below 0.16 in
+#   the hold (2-5 m/s, the five roads, seeds 1-4, measured at every 1 ms step); 0.5 is three times
+#   that and half way to a locked wheel. The brake is released until the slip is back below 0.5,
+#   and the held level drops to 0.85 of itself (docs/controller.md, "Low-speed hold").
+# brakes.hydraulic.active_build (docs/brakes.md, "Active build"): while the pedal ramps the law
+# asks for more than the driver's pressure (u_b < 0 adds brake, as with the torque actuator it is
+# compared with); an ESP unit's pump builds it, the path TCS uses. Without it the wheel can only
+# follow the master cylinder's 0.2 s ramp (docs/sensors.md, "Where the dry stop loses its 1.94 m").
+controller: {type: adaptive_smc, smoothing: boundary_layer, boundary_layer: 0.5, boundary_layer_travel: 0.12, lambda_d: 3.0e-3, regressor_floor_at_reference: true, slip_ref_speed: 3.0, adaptation_speed: 8.0, hold_speed: 5.0, hold_fraction: 0.85, hold_release_slip: 0.5, slip_ref: 0.08, rear: {slip_ref: 0.04}, min_speed: 2.0}
+brakes: {actuator: hydraulic, hydraulic: {active_build: true}}
 sensors:   # what the ECU sees (as scenarios/sensors/, docs/sensors.md)
   seed: 1
   wheel: {teeth: 48, method: period, timer: 1.0e-6, min_speed: 0.8}   # 48-tooth rings, timed edge to edge

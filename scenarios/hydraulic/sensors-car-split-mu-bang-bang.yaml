@@ -61,9 +61,8 @@ expect:
   lateral_deviation_m: {max: 0.85}
   # A heading error above 5 degrees (0.087 rad) would take the car out of that lane within a second.
   heading_change_rad: {max: 0.087}
-  # NOT MET with real sensing: a wheel locks while the law is active (docs/brakes.md, "Real
-  # sensors and the modulator"). A known failure (issue 12): CTest passes this scenario only
-  # while exactly this bound fails (TL_KNOWN_FAILURES in CMakeLists.txt), so a fix shows.
+  # Met since the baselines' low-speed hold (the controller line above; docs/brakes.md, "The
+  # baselines through real sensing"), no longer a known failure: seeds 1-8 lock 0 s while active.
   lock_time_active_s: {max: 0.0}
   # Friction: a <= (0.2 + 1.0) / 2 g + 0.3 -> s >= 27.10^2 / (2 x 6.186) = 59.36 -> 59.3 m. Upper: the ideal split stop
   # 27.10^2 / (2 x 0.6 g) = 62.39 m at ECE R13-H's utilisation 0.75 (83.18 m), + 2.7 m ramp + 2.7 m build = 88.60 -> 88.7 m.

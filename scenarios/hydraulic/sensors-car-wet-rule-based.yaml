@@ -70,9 +70,8 @@ expect:
   # = 93.6 m, plus 0.1 s x v_b = 2.7 m of pedal ramp and 2.7 m of build = 99.00 m -> 99.0 m.
   stopping_distance_m: {min: 70.5, max: 99.0}
   # No wheel may lock while its law is active (v* > 2 m/s): what an ABS is for.
-  # NOT MET with real sensing: a wheel locks while the law is active (docs/brakes.md, "Real
-  # sensors and the modulator"). A known failure (issue 12): CTest passes this scenario only
-  # while exactly this bound fails (TL_KNOWN_FAILURES in CMakeLists.txt), so a fix shows.
+  # Met since the baselines' low-speed hold (the controller line above; docs/brakes.md, "The
+  # baselines through real sensing"), no longer a known failure: seeds 1-8 lock 0 s while active.
   lock_time_active_s: {max: 0.0}
   # A uniform road and a driver holding the heading: nothing turns the car (as the torque twin).
   heading_change_rad: {max: 0.02}

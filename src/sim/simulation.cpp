@@ -340,6 +340,9 @@ void Simulation::actuate_hydraulic(double dt) {
     // The master cylinder: the driver's demand over the gain (at most max_pressure).
     double ps = k > 0.0 ? std::min(demand_.wheels[i].brake / k, h.max_pressure) : 0.0;
     if (c.phase == ctrl::Phase::Traction) ps = std::max(ps, h.pump_pressure);  // TCS: the pump builds
+    else if (h.active_build && c.phase == ctrl::Phase::Braking && c.valve == ctrl::Valve::Torque && k > 0.0 &&
+             act_[i].brake_torque / k > ps)
+      ps = std::max(ps, h.pump_pressure);  // active build: the law asks more than the driver's pressure
     if (c.phase == ctrl::Phase::Inactive) {
       w.command(ValveState::Build);  // valves at rest: inlet open, outlet closed
     } else {

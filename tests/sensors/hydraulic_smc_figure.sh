@@ -12,13 +12,14 @@
 # - all five (dry, wet, snow, split-mu, mu-jump): no wheel locked while its law is active.
 # A control run (snow, seed 1, without hold_speed) must lock a wheel, or the check measures nothing
 # (since the 2 s roll and est5's estimator the wet seed 3 run without the hold, the control before,
-# no longer locks: none of wet seeds 1-8 does; snow seed 1 locks 0.090 s, docs/sensors.md).
-# Known miss: dry, where the stop is 5.1 % over the plain law's ideal torque stop (docs/sensors.md,
-# "The hydraulic scenarios with est5"): it passes only while exactly its 5 % fails and nothing
-# locks, so a fix shows (take it out of known_miss then).
+# no longer locks: none of wet seeds 1-8 does; snow seed 1 locks, docs/sensors.md).
+# known_miss: roads listed there pass only while exactly their 5 % fails and nothing locks, so a
+# fix shows (as TL_KNOWN_FAILURES). None since the scenarios' active build (docs/brakes.md,
+# "Active build"); dry was one before it (5.1 % over the plain law's ideal torque stop: the
+# modulator followed the master cylinder's pedal ramp, docs/sensors.md).
 #   hydraulic_smc_figure.sh TRACTIONLAB SOURCE_DIR WORK_DIR
 . "$(dirname "$0")/common.sh"  # TL SRC WORK, fail, metric
-known_miss="dry"
+known_miss=""
 ctrl() {  # the scenario's controller: flow mapping
   sed -n 's/^controller: *\({.*}\).*/\1/p' "$SRC/scenarios/hydraulic/sensors-car-$1-adaptive-smc.yaml"
 }

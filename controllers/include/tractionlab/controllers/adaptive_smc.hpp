@@ -76,6 +76,12 @@ struct AdaptiveSmcParams {
   std::optional<double> hold_speed;
   double hold_fraction = 0.9;   ///< fraction of the learned mean brake that is held, 1 (with hold_speed)
   double hold_window = 0.1;     ///< time constant of the learned mean brake, s (with hold_speed)
+  /// Braking, during the hold: the sensed slip s = (v_ref - r w) / v* above which the held brake
+  /// is more than the tire carries (a wheel running into lock, not the ring's aliased ripple):
+  /// the brake is released (0 N m) until s is back below it, and the held level is lowered once
+  /// per release to hold_fraction times itself (docs/controller.md, "Low-speed hold"); empty:
+  /// the hold is never released (exactly as before).
+  std::optional<double> hold_release_slip;
   Smoothing smoothing = Smoothing::LowPass;
   double filter_cutoff = 30.0;  ///< low-pass cut-off on u, Hz
   double boundary_layer = 0.2;  ///< width of sat(x / width), m/s
@@ -133,6 +139,9 @@ void describe(V& v, AdaptiveSmcParams& p) {
              "(capped at mu_hat F_z r) instead of modulating on the aliased sensed slip; unset: no hold");
   v.open("hold_fraction", p.hold_fraction, 0.0, 1.0, "1", "fraction of the learned mean brake held below hold_speed");
   v.positive("hold_window", p.hold_window, "s", "time constant of the learned mean brake (with hold_speed)");
+  v.open("hold_release_slip", p.hold_release_slip, 0.0, 1.0, "1",
+         "during the hold: a sensed slip above this releases the brake until it is back below, and lowers the held "
+         "level to hold_fraction of itself; unset: never released");
   v.nonneg("auto_threshold", p.auto_threshold, "N m", "automatic activation: a demand above this engages the law");
   v.rule({"mu_max"}, false, [&] { return p.mu_max > p.mu_min; }, "'{P}.mu_max' must be greater than mu_min");
   v.rule({"mu_init"}, true, [&] { return !p.mu_init || (*p.mu_init >= p.mu_min && *p.mu_init <= p.mu_max); },
@@ -147,6 +156,7 @@ struct AdaptiveSmcState {
   Phase last_phase = Phase::Inactive;
   double brake_mean = 0.0;  ///< mean brake commanded above hold_speed (hold_speed set), N m
   bool holding = false;     ///< below hold_speed: the brake is held (hold_speed set)
+  bool hold_dump = false;   ///< holding, and released after a sensed slip above hold_release_slip
 };
 
 /// Terms of eq. (18) evaluated with the controller's model for one tick.

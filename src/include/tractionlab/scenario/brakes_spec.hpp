@@ -32,6 +32,11 @@ struct HydraulicSpec {
   double pump_flow = 1.0e-5;           ///< return-pump flow out of the accumulator per wheel, m^3/s (10 cm^3/s)
   double pump_pressure = 1.5e7;        ///< pressure the pump builds without the pedal (TCS), Pa
   double pressure_band = 1.0e5;        ///< inner pressure loop: |p_req - p| below it holds, Pa (1 bar)
+  /// Active build (an ESP unit's, docs/brakes.md "Active build"): while a wheel's law is
+  /// braking through the inner pressure loop and asks for more than the master cylinder
+  /// gives, the pump (pump_pressure) is the inlet's source, as in TCS. Off: the modulator
+  /// can only lower the driver's pressure (a plain ABS unit).
+  bool active_build = false;
 };
 
 template <class V>
@@ -48,6 +53,7 @@ void describe(V& v, HydraulicSpec& h) {
   v.nonneg("pump_flow", h.pump_flow, "m^3/s", "return-pump flow out of the accumulator, per wheel");
   v.nonneg("pump_pressure", h.pump_pressure, "Pa", "pressure the pump builds without the pedal (TCS)");
   v.nonneg("pressure_band", h.pressure_band, "Pa", "inner pressure loop: |p_req - p| below it holds");
+  v.flag("active_build", h.active_build, "the pump also builds while braking where the law asks more than the master cylinder (an ESP unit)");
   v.rule({"accumulator_pressure"}, true, [&] { return h.accumulator_pressure < h.max_pressure; },
          "'{P}.accumulator_pressure' must be below max_pressure");
 }
