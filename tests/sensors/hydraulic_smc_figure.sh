@@ -14,8 +14,10 @@
 # (since the 2 s roll and est5's estimator the wet seed 3 run without the hold, the control before,
 # no longer locks: none of wet seeds 1-8 does; snow seed 1 locks 0.090 s, docs/sensors.md).
 # Known miss: dry, where the stop is 5.1 % over the plain law's ideal torque stop (docs/sensors.md,
-# "The hydraulic scenarios with est5"): it passes only while exactly its 5 % fails and nothing
-# locks, so a fix shows (take it out of known_miss then).
+# "The hydraulic scenarios with est5"; where the 1.94 m go: "Where the dry stop loses its 1.94 m",
+# 1.61 m of it the master cylinder's pedal ramp and the inlet orifice, which no valve state recovers):
+# it passes only while exactly its 5 % fails and nothing locks, so a fix shows (take it out of
+# known_miss then).
 #   hydraulic_smc_figure.sh TRACTIONLAB SOURCE_DIR WORK_DIR
 . "$(dirname "$0")/common.sh"  # TL SRC WORK, fail, metric
 known_miss="dry"
