@@ -222,38 +222,80 @@ double exp_memo(double x) {
   return last;
 }
 
-template <class Terms>
-FxResult longitudinal(const MfParams& p, bool mf5, bool lim, const Point& s, Terms& T) {
+// The terms of longitudinal() that depend on the load, pressure, friction scaling and
+// camber alone (not on the slip or the low-speed reduction), in its arithmetic.
+void load_terms(const MfParams& p, bool mf5, bool lim, const Point& s, MfLoadMemo& L) {
   const double fz = s.fz, dfz = s.dfz, dpi = s.dpi;
   // Pure longitudinal force, 4.E9-4.E18 (camber: gamma, not gamma*, as MFeval).
   const double gx = mf5 ? s.gamma * p.LGAX : s.gamma;
-  T.cx = p.PCX1 * p.LCX;  // 4.E11
+  L.cx = p.PCX1 * p.LCX;  // 4.E11
   double mux = (p.PDX1 + p.PDX2 * dfz) * (1.0 + p.PPX3 * dpi + p.PPX4 * sq(dpi)) * (1.0 - p.PDX3 * sq(gx)) *
                s.lmux_star;  // 4.E13
   if (fz == 0.0) mux = 0.0;
-  T.dx = mux * fz;  // 4.E12
-  const double kxk =
+  L.mux = mux;
+  L.dx = mux * fz;  // 4.E12
+  L.kxk =
       fz * (p.PKX1 + p.PKX2 * dfz) * exp_memo(p.PKX3 * dfz) * (1.0 + p.PPX1 * dpi + p.PPX2 * sq(dpi)) * p.LKX;  // 4.E15
-  T.bx = kxk / (T.cx * T.dx + kEps * sgn1(T.dx));  // 4.E16
-  T.shx = (p.PHX1 + p.PHX2 * dfz) * p.LHX;          // 4.E17
-  T.svx = fz * (p.PVX1 + p.PVX2 * dfz) * p.LVX * s.lmux_prime;  // 4.E18
+  L.bx = L.kxk / (L.cx * L.dx + kEps * sgn1(L.dx));  // 4.E16
+  L.shx = (p.PHX1 + p.PHX2 * dfz) * p.LHX;           // 4.E17 (before the low-speed reduction)
+  L.svx = fz * (p.PVX1 + p.PVX2 * dfz) * p.LVX * s.lmux_prime;  // 4.E18 (likewise)
+  L.ex_load = p.PEX1 + p.PEX2 * dfz + p.PEX3 * sq(dfz);          // 4.E14's first factor
+  double exa = p.REX1 + p.REX2 * dfz;  // 4.E56
+  if (lim && exa > 1.0) exa = 1.0;
+  L.exa = exa;
+  L.bxa_load = p.RBX1 + p.RBX3 * sq(s.gstar);  // 4.E54's first factor
+}
+
+std::uint64_t bits_of(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+// load_terms() into `memo` unless it holds them for exactly these inputs (the same bits).
+void load_terms_memo(const MfParams& p, bool mf5, bool lim, const Point& s, MfLoadMemo& memo) {
+  const std::uint64_t key[6] = {bits_of(s.fz), bits_of(s.dpi), bits_of(s.lmux_star),
+                                bits_of(s.lmux_prime), bits_of(s.gamma), bits_of(s.gstar)};
+  const unsigned flags = (mf5 ? 1u : 0u) | (lim ? 2u : 0u);
+  if (memo.params == &p && memo.flags == flags && key[0] == memo.key[0] && key[1] == memo.key[1] &&
+      key[2] == memo.key[2] && key[3] == memo.key[3] && key[4] == memo.key[4] && key[5] == memo.key[5])
+    return;
+  load_terms(p, mf5, lim, s, memo);
+  memo.params = &p;
+  memo.flags = flags;
+  std::memcpy(memo.key, key, sizeof key);
+}
+
+template <class Terms>
+FxResult longitudinal(const MfParams& p, bool mf5, bool lim, const Point& s, Terms& T, MfLoadMemo* memo = nullptr) {
+  MfLoadMemo local;
+  if (memo) load_terms_memo(p, mf5, lim, s, *memo);
+  else load_terms(p, mf5, lim, s, local);
+  const MfLoadMemo& L = memo ? *memo : local;
+  // Pure longitudinal force, 4.E9-4.E18 (the load terms: load_terms()).
+  T.cx = L.cx;  // 4.E11
+  const double mux = L.mux;  // 4.E13
+  T.dx = L.dx;  // 4.E12
+  const double kxk = L.kxk;  // 4.E15
+  T.bx = L.bx;  // 4.E16
+  T.shx = L.shx;  // 4.E17
+  T.svx = L.svx;  // 4.E18
   if (s.low) {
     T.svx *= s.red;
     T.shx *= s.red;
   }
   const double kx = s.kappa + T.shx;  // 4.E10
-  T.ex = (p.PEX1 + p.PEX2 * dfz + p.PEX3 * sq(dfz)) * (1.0 - p.PEX4 * sgn(kx)) * p.LEX;  // 4.E14
+  T.ex = L.ex_load * (1.0 - p.PEX4 * sgn(kx)) * p.LEX;  // 4.E14
   if (lim && T.ex > 1.0) T.ex = 1.0;
   const double bkx = T.bx * kx;
   T.fx0 = T.dx * std::sin(T.cx * std::atan(bkx - T.ex * (bkx - std::atan(bkx)))) + T.svx;  // 4.E9
   if (s.vx < 0.0) T.fx0 = -T.fx0;
 
   // Combined longitudinal force, 4.E50-4.E57.
-  const double cxa = p.RCX1;            // 4.E55
-  double exa = p.REX1 + p.REX2 * dfz;  // 4.E56
-  if (lim && exa > 1.0) exa = 1.0;
-  const double shxa = p.RHX1;                                                                          // 4.E57
-  const double bxa_load = p.RBX1 + p.RBX3 * sq(s.gstar);
+  const double cxa = p.RCX1;  // 4.E55
+  const double exa = L.exa;   // 4.E56
+  const double shxa = p.RHX1;  // 4.E57
+  const double bxa_load = L.bxa_load;
   if (gxa_is_one(p, s, bxa_load, cxa, exa, shxa)) {
     T.gxa = 1.0;  // G_xa0 / G_xa0 (see gxa_is_one)
   } else {
@@ -559,7 +601,8 @@ MfOutput evaluate(const TirFile& tire, const MfInput& in, const MfOptions& o) {
   return out;
 }
 
-MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, const MfOptions& o) {
+namespace {
+MfLongitudinal longitudinal_only(const TirFile& tire, const MfInput& in, const MfOptions& o, MfLoadMemo* memo) {
   // evaluate()'s path to fx, mux and kxk, term for term (the same doubles).
   MfLongitudinal out;
   const double r = o.mu_ratio;
@@ -571,11 +614,20 @@ MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, con
                    : o.friction == RoadFriction::ScalingFactors ? prepare(tire, in, o, lmu, false)
                                                                 : prepare(tire, in, o, 1.0, false);
   LonTerms T;
-  const FxResult lon = longitudinal(tire.p, is_mf5(tire.version), o.limit_curvature, sf, T);
+  const FxResult lon = longitudinal(tire.p, is_mf5(tire.version), o.limit_curvature, sf, T, memo);
   out.fx = scale * lon.fx;
   out.mux = scale * lon.mux;
   out.kxk = (o.friction == RoadFriction::SimilarityLinear ? r : 1.0) * lon.kxk;
   return out;
+}
+}  // namespace
+
+MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, const MfOptions& o) {
+  return longitudinal_only(tire, in, o, nullptr);
+}
+
+MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, const MfOptions& o, MfLoadMemo& memo) {
+  return longitudinal_only(tire, in, o, &memo);
 }
 
 }  // namespace tl::tire

@@ -32,7 +32,7 @@ ContactForces element(const QuarterCarParams& p, const LateralChannel* lc, Conta
       const tire::MfOutput o = tir_longitudinal(p, 0.0, fz, k.v, mu);
       mf0 = {o.mux, o.muy, o.kxk, o.kya};
     } else {
-      const tire::MfLongitudinal o = tir_fx(p, 0.0, fz, k.v, mu);
+      const tire::MfLongitudinal o = tir_fx(p, 0.0, fz, k.v, mu, cs.mf_memo);
       mf0.mux = o.mux;
       mf0.kxk = o.kxk;
     }
@@ -72,7 +72,7 @@ ContactForces element(const QuarterCarParams& p, const LateralChannel* lc, Conta
         fy = pf.fy;
       }
     } else {
-      fx = p.tir ? tir_fx(p, ts.force_slip, fz, k.v, mu).fx : tire::fx(p.tire, ts.force_slip, fz, mu);
+      fx = p.tir ? tir_fx(p, ts.force_slip, fz, k.v, mu, cs.mf_memo).fx : tire::fx(p.tire, ts.force_slip, fz, mu);
     }
     // Low-speed damping, implicit (tire/transient.hpp), capped by friction. The
     // longitudinal slip speed moves the reduced mass while the wheel turns, the vehicle

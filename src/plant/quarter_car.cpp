@@ -63,6 +63,17 @@ tire::MfLongitudinal tir_fx(const QuarterCarParams& p, double s, double fz, doub
   return tire::evaluate_longitudinal(*p.tir, in, o);
 }
 
+tire::MfLongitudinal tir_fx(const QuarterCarParams& p, double s, double fz, double v, double mu, tire::MfLoadMemo& memo) {
+  tire::MfInput in;
+  in.fz = fz;
+  in.kappa = tire::kappa_from_slip(s);
+  in.vx = std::abs(v);
+  in.pressure = p.tir_pressure;
+  tire::MfOptions o = p.mf;
+  o.mu_ratio = mu / p.tire.mu0;
+  return tire::evaluate_longitudinal(*p.tir, in, o, memo);
+}
+
 tire::MfOutput tir_combined(const QuarterCarParams& p, double s, double alpha_mf, double fz, double v, double mu) {
   tire::MfInput in;
   in.fz = fz;

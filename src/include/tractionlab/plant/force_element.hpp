@@ -76,6 +76,9 @@ struct ContactState {
   tire::TransientState transient{};
   double lat_slip = 0.0;    ///< lateral transient slip s_y ~ tan(alpha'), 1 (car only)
   bool wheel_held = false;  ///< the brake held the wheel at rest over the last tick
+  /// The .tir tire's load terms of the last longitudinal evaluation (the quarter car's
+  /// element: F_z seldom changes; reused only for the same bits, so the same doubles).
+  tire::MfLoadMemo mf_memo{};
 };
 
 /// The element without a lateral channel (the quarter car): advances the transient slip,

@@ -53,6 +53,8 @@ struct QuarterCarParams {
 tire::MfOutput tir_longitudinal(const QuarterCarParams& p, double s, double fz, double v, double mu);
 /// Its fx, mux and kxk alone (tire::evaluate_longitudinal: the same doubles, a third of the work).
 tire::MfLongitudinal tir_fx(const QuarterCarParams& p, double s, double fz, double v, double mu);
+/// The same with the caller's memo of the load terms (tire::MfLoadMemo: the same doubles).
+tire::MfLongitudinal tir_fx(const QuarterCarParams& p, double s, double fz, double v, double mu, tire::MfLoadMemo& memo);
 /// The same at the MF 6.1 (ISO) slip angle alpha_mf, rad: the combined-slip operating point of a car's wheel.
 tire::MfOutput tir_combined(const QuarterCarParams& p, double s, double alpha_mf, double fz, double v, double mu);
 

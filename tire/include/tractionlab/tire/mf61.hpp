@@ -24,6 +24,8 @@
 //  - Outputs: forces and moments on the tire at the contact point, ISO-W, N and N m.
 #pragma once
 
+#include <cstdint>
+
 #include "tractionlab/tire/tir.hpp"
 
 namespace tl::tire {
@@ -98,5 +100,21 @@ struct MfLongitudinal {
   double fx = 0, mux = 0, kxk = 0;  ///< N, 1, N (as MfOutput)
 };
 MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, const MfOptions& options = {});
+
+/// The load-dependent terms of the longitudinal force (mu_x, C_x, D_x, K_xk, B_x, S_Hx and
+/// S_Vx before the low-speed reduction, E_x's load factor, E_xa, B_xa's camber factor),
+/// kept by a caller that evaluates one tire many times at a load that seldom changes (the
+/// quarter car: F_z takes a few values over a manoeuvre). They are reused only where every
+/// double they are computed from has the same bits (F_z, dpi, lambda*_mux, lambda'_mux,
+/// gamma, gamma*, the parameter set, the MF version and the curvature limit), so the
+/// result is the same doubles as without the memo. Empty when default-constructed.
+struct MfLoadMemo {
+  const void* params = nullptr;  ///< the MfParams of the stored terms; nullptr: nothing stored
+  std::uint64_t key[6] = {};     ///< the bits of F_z, dpi, lambda*_mux, lambda'_mux, gamma, gamma*
+  unsigned flags = 0;            ///< MF 5.2 form (bit 0), curvature limit (bit 1)
+  double mux = 0, cx = 0, dx = 0, kxk = 0, bx = 0, shx = 0, svx = 0, ex_load = 0, exa = 0, bxa_load = 0;
+};
+/// evaluate_longitudinal() with the caller's memo of the load terms (the same doubles).
+MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, const MfOptions& options, MfLoadMemo& memo);
 
 }  // namespace tl::tire
