@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <numbers>
+#include <type_traits>
 
 // Equation numbers: Pacejka, Tire and Vehicle Dynamics, 3rd ed. (2012), appendix to
 // ch. 4 ("4.Ennn"), and Besselink, Schmeitz, Pacejka, "An improved Magic Formula /
@@ -224,7 +226,7 @@ double exp_memo(double x) {
 
 // The terms of longitudinal() that depend on the load, pressure, friction scaling and
 // camber alone (not on the slip or the low-speed reduction), in its arithmetic.
-void load_terms(const MfParams& p, bool mf5, bool lim, const Point& s, MfLoadMemo& L) {
+void load_terms(const MfParams& p, bool mf5, bool lim, const Point& s, MfLoadTerms& L) {
   const double fz = s.fz, dfz = s.dfz, dpi = s.dpi;
   // Pure longitudinal force, 4.E9-4.E18 (camber: gamma, not gamma*, as MFeval).
   const double gx = mf5 ? s.gamma * p.LGAX : s.gamma;
@@ -260,18 +262,18 @@ void load_terms_memo(const MfParams& p, bool mf5, bool lim, const Point& s, MfLo
   if (memo.params == &p && memo.flags == flags && key[0] == memo.key[0] && key[1] == memo.key[1] &&
       key[2] == memo.key[2] && key[3] == memo.key[3] && key[4] == memo.key[4] && key[5] == memo.key[5])
     return;
-  load_terms(p, mf5, lim, s, memo);
+  load_terms(p, mf5, lim, s, memo.terms);
   memo.params = &p;
   memo.flags = flags;
   std::memcpy(memo.key, key, sizeof key);
 }
 
+// `known`: the load terms of `s`, already in the caller's memo (prepare_memo()).
 template <class Terms>
-FxResult longitudinal(const MfParams& p, bool mf5, bool lim, const Point& s, Terms& T, MfLoadMemo* memo = nullptr) {
-  MfLoadMemo local;
-  if (memo) load_terms_memo(p, mf5, lim, s, *memo);
-  else load_terms(p, mf5, lim, s, local);
-  const MfLoadMemo& L = memo ? *memo : local;
+[[gnu::always_inline]] inline FxResult longitudinal(const MfParams& p, bool mf5, bool lim, const Point& s, Terms& T, const MfLoadTerms* known = nullptr) {
+  MfLoadTerms local;
+  if (!known) load_terms(p, mf5, lim, s, local);
+  const MfLoadTerms& L = known ? *known : local;
   // Pure longitudinal force, 4.E9-4.E18 (the load terms: load_terms()).
   T.cx = L.cx;  // 4.E11
   const double mux = L.mux;  // 4.E13
@@ -602,6 +604,47 @@ MfOutput evaluate(const TirFile& tire, const MfInput& in, const MfOptions& o) {
 }
 
 namespace {
+static_assert(std::is_trivially_copyable_v<Point> && sizeof(Point) <= sizeof(MfLoadMemo::point) &&
+              alignof(Point) <= alignof(double));
+
+// prepare(in, lmu_scale, with_mz = false) through the memo, leaving the load terms of the
+// point in the memo too. Where neither the low-speed model nor LMUV runs, prepare() reads
+// kappa and V_cx only for Point::kappa (clamped), ::ukappa and ::vx, and V_cx's sign
+// for alpha* and flip_fy; every other field is a function of F_z, the pressure, alpha,
+// gamma, lmu_scale, sgn(V_cx), the options and the parameters, so a point stored for the
+// same bits of these is what prepare() returns, with the call's kappa and V_cx put in.
+const Point& prepare_memo(const TirFile& t, const MfInput& in, const MfOptions& o, double lmu_scale, bool mf5,
+                          bool lim, MfLoadMemo& m) {
+  const MfParams& p = t.p;
+  const bool fast = !(o.low_speed && p.VXLOW > 0.0) && !(p.LMUV != 0.0 && p.LONGVL > 0.0);
+  // The point lives in the memo's storage (a Point is trivially copyable: a copied memo
+  // holds a copy of it); on a hit only the slip and the speed are written.
+  if (!fast) {
+    m.point_valid = false;  // the load terms below are no longer those of a stored point
+    const Point& s = *::new (static_cast<void*>(m.point)) Point(prepare(t, in, o, lmu_scale, false));
+    load_terms_memo(p, mf5, lim, s, m);
+    return s;
+  }
+  const std::uint64_t key[6] = {bits_of(in.fz),    bits_of(in.pressure), bits_of(in.alpha),
+                                bits_of(in.gamma), bits_of(lmu_scale),   bits_of(sgn(in.vx))};
+  const unsigned flags = (o.clamp_inputs ? 1u : 0u) | (o.use_alpha_star ? 2u : 0u) | (mf5 ? 4u : 0u) | (lim ? 8u : 0u);
+  if (m.point_valid && m.params == &p && m.point_flags == flags && key[0] == m.point_key[0] &&
+      key[1] == m.point_key[1] && key[2] == m.point_key[2] && key[3] == m.point_key[3] && key[4] == m.point_key[4] &&
+      key[5] == m.point_key[5]) {
+    Point& s = *std::launder(reinterpret_cast<Point*>(m.point));
+    s.vx = in.vx;
+    s.ukappa = in.kappa;
+    s.kappa = o.clamp_inputs ? std::clamp(in.kappa, p.KPUMIN, p.KPUMAX) : in.kappa;
+    return s;
+  }
+  const Point& s = *::new (static_cast<void*>(m.point)) Point(prepare(t, in, o, lmu_scale, false));
+  load_terms_memo(p, mf5, lim, s, m);
+  std::memcpy(m.point_key, key, sizeof key);
+  m.point_flags = flags;
+  m.point_valid = true;
+  return s;
+}
+
 MfLongitudinal longitudinal_only(const TirFile& tire, const MfInput& in, const MfOptions& o, MfLoadMemo* memo) {
   // evaluate()'s path to fx, mux and kxk, term for term (the same doubles).
   MfLongitudinal out;
@@ -610,11 +653,18 @@ MfLongitudinal longitudinal_only(const TirFile& tire, const MfInput& in, const M
   const FrictionEntry fe = friction_entry(in, o, r);
   const MfInput& stretched = fe.stretched;
   const double lmu = fe.lmu, scale = fe.scale;
-  const Point sf = o.friction == RoadFriction::SimilarityPacejka ? prepare(tire, stretched, o, 1.0, false)
-                   : o.friction == RoadFriction::ScalingFactors ? prepare(tire, in, o, lmu, false)
-                                                                : prepare(tire, in, o, 1.0, false);
+  // lmu is 1 but with ScalingFactors; SimilarityPacejka evaluates at the stretched input.
+  const MfInput& pin = o.friction == RoadFriction::SimilarityPacejka ? stretched : in;
+  const bool mf5 = is_mf5(tire.version), lim = o.limit_curvature;
   LonTerms T;
-  const FxResult lon = longitudinal(tire.p, is_mf5(tire.version), o.limit_curvature, sf, T, memo);
+  FxResult lon;
+  if (memo) {
+    const Point& sf = prepare_memo(tire, pin, o, lmu, mf5, lim, *memo);
+    lon = longitudinal(tire.p, mf5, lim, sf, T, &memo->terms);
+  } else {
+    const Point sf = prepare(tire, pin, o, lmu, false);
+    lon = longitudinal(tire.p, mf5, lim, sf, T);
+  }
   out.fx = scale * lon.fx;
   out.mux = scale * lon.mux;
   out.kxk = (o.friction == RoadFriction::SimilarityLinear ? r : 1.0) * lon.kxk;

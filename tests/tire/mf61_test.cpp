@@ -569,6 +569,47 @@ TEST(Mf61Longitudinal, IsEvaluatesLongitudinalOutputBitForBit) {
   EXPECT_EQ(n, 2 * 3 * 5 * 2 * 5 * 7 * 3 * 4);
 }
 
+// The same with the caller's memo of the load terms and the operating point
+// (tire::MfLoadMemo, the quarter car's call): one memo carried through the whole sweep
+// (both tires, every option, so it is refilled and reused in every order), each point
+// evaluated twice in a row (the second time from the memo), and again with only the slip
+// changing (the quarter car's case): evaluate()'s doubles each time.
+TEST(Mf61Longitudinal, MemoGivesTheSameBits) {
+  const std::string text = with_value(slurp(kData), "FITTYP", "6");
+  const TirFile mf52 = parse_tir(text, "mf52.tir");
+  // LMUV: lambda*_mu depends on the slip speed, so the point is not memoised there.
+  const TirFile lmuv = parse_tir(with_line(slurp(kData), "SCALING_COEFFICIENTS", "LMUV = 0.4"), "lmuv.tir");
+  ASSERT_EQ(lmuv.p.LMUV, 0.4);
+  auto bits = [](double x) {
+    std::uint64_t u = 0;
+    std::memcpy(&u, &x, sizeof u);
+    return u;
+  };
+  tl::tire::MfLoadMemo memo;
+  int n = 0;
+  for (const TirFile* t : {&sample(), &mf52, &lmuv, &sample()})
+    for (RoadFriction rf : {RoadFriction::ScalingFactors, RoadFriction::SimilarityLinear, RoadFriction::SimilarityPacejka})
+      for (double ratio : {1.0, 0.6, 0.0})
+        for (bool limits : {true, false})
+          for (double fz : {0.0, 800.0, 6749.280000000001, 6749.280000000002, 30000.0})
+            for (double alpha : {0.0, -0.1})
+              for (double vx : {16.6, 0.3, -5.0})
+                for (double kappa : {-1.5, -0.3, -0.05, 0.0, 0.02, 2.0})
+                  for (int again = 0; again < 2; ++again) {
+                    MfOptions o = limits ? MfOptions{} : no_limits();
+                    o.friction = rf;
+                    o.mu_ratio = ratio;
+                    const MfInput in = at(fz, kappa, alpha, alpha == 0.0 ? 0.0 : 0.02, vx, alpha < 0.0 ? 2.6e5 : 0.0);
+                    const MfOutput full = evaluate(*t, in, o);
+                    const tl::tire::MfLongitudinal lon = tl::tire::evaluate_longitudinal(*t, in, o, memo);
+                    ASSERT_EQ(bits(lon.fx), bits(full.fx)) << fz << " " << kappa << " " << alpha << " " << vx << " " << ratio;
+                    ASSERT_EQ(bits(lon.mux), bits(full.mux));
+                    ASSERT_EQ(bits(lon.kxk), bits(full.kxk));
+                    ++n;
+                  }
+  EXPECT_EQ(n, 4 * 3 * 3 * 2 * 5 * 2 * 3 * 6 * 2);
+}
+
 // evaluate()'s G_xa at alpha* = 0 is 1.0 without 4.E51-4.E54 being evaluated (tire/mf61.cpp,
 // gxa_is_one). Written out here as the book has them, they give exactly 1.0 there (G_xa0 /
 // G_xa0), so the shortcut is the same double, and F_x = G_xa F_x0 is F_x0 to the bit.

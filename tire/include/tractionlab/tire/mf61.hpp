@@ -108,11 +108,23 @@ MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, con
 /// double they are computed from has the same bits (F_z, dpi, lambda*_mux, lambda'_mux,
 /// gamma, gamma*, the parameter set, the MF version and the curvature limit), so the
 /// result is the same doubles as without the memo. Empty when default-constructed.
+struct MfLoadTerms {
+  double mux, cx, dx, kxk, bx, shx, svx, ex_load, exa, bxa_load;  ///< no initialisers: a local is written whole
+};
 struct MfLoadMemo {
   const void* params = nullptr;  ///< the MfParams of the stored terms; nullptr: nothing stored
   std::uint64_t key[6] = {};     ///< the bits of F_z, dpi, lambda*_mux, lambda'_mux, gamma, gamma*
   unsigned flags = 0;            ///< MF 5.2 form (bit 0), curvature limit (bit 1)
-  double mux = 0, cx = 0, dx = 0, kxk = 0, bx = 0, shx = 0, svx = 0, ex_load = 0, exa = 0, bxa_load = 0;
+  MfLoadTerms terms{};
+  /// The operating point after the input processing (clamps, F_z0', dfz, dpi, alpha*,
+  /// gamma*, lambda*_mu), kept where neither MF's low-speed model nor LMUV is on: reused
+  /// for the same bits of F_z, pressure, alpha, gamma, the LMUX factor and sgn(V_cx) (and
+  /// the same options), with kappa and V_cx of the call; the load terms above are then
+  /// those of this point. Opaque (tire/mf61.cpp's own struct).
+  bool point_valid = false;
+  std::uint64_t point_key[6] = {};
+  unsigned point_flags = 0;
+  alignas(double) unsigned char point[256] = {};
 };
 /// evaluate_longitudinal() with the caller's memo of the load terms (the same doubles).
 MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, const MfOptions& options, MfLoadMemo& memo);
