@@ -226,7 +226,8 @@ double exp_memo(double x) {
 
 // The terms of longitudinal() that depend on the load, pressure, friction scaling and
 // camber alone (not on the slip or the low-speed reduction), in its arithmetic.
-void load_terms(const MfParams& p, bool mf5, bool lim, const Point& s, MfLoadTerms& L) {
+// (Inlined: evaluate()'s car path calls it once per call and keeps its terms in registers.)
+[[gnu::always_inline]] inline void load_terms(const MfParams& p, bool mf5, bool lim, const Point& s, MfLoadTerms& L) {
   const double fz = s.fz, dfz = s.dfz, dpi = s.dpi;
   // Pure longitudinal force, 4.E9-4.E18 (camber: gamma, not gamma*, as MFeval).
   const double gx = mf5 ? s.gamma * p.LGAX : s.gamma;
