@@ -139,6 +139,7 @@ class BulletQuarterCar final : public Plant {
 
   QuarterCarParams p_;
   Road road_;
+  std::size_t mu_cursor_ = 0;  // the road's schedule cursor (Road::mu)
   ContactState ts_;
   PlantState s_;
   double hub_offset_ = 0.3;  // chassis centre of mass above the hub, m (the pose only)
@@ -203,7 +204,7 @@ void BulletQuarterCar::step(std::span<const WheelActuation> acts, double /*steer
   }
 
   // 3. Tire, rolling resistance, drag, brake.
-  const double mu = road_.mu(s_.t, contact.x());
+  const double mu = road_.mu(s_.t, contact.x(), 0.0, mu_cursor_);
   const ContactForces f = force_element(p_, ts_, hub_vel.x(), omega, fz, mu, act.brake_torque, act.drive_torque, dt);
 
   // 4. Apply; the drag too (the body carries the chassis).
@@ -251,6 +252,7 @@ class BulletHingeQuarterCar final : public Plant {
 
   QuarterCarParams p_;
   Road road_;
+  std::size_t mu_cursor_ = 0;  // the road's schedule cursor (Road::mu)
   ContactState ts_;
   PlantState s_;
   double hub_offset_ = 0.3;  // chassis centre of mass above the hub, m
@@ -360,7 +362,7 @@ void BulletHingeQuarterCar::step(std::span<const WheelActuation> acts, double /*
   }
 
   // 3. Tire, rolling resistance, drag, brake.
-  const double mu = road_.mu(s_.t, contact.x());
+  const double mu = road_.mu(s_.t, contact.x(), 0.0, mu_cursor_);
   const ContactForces f = force_element(p_, ts_, hub_vel.x(), omega, fz, mu, act.brake_torque, act.drive_torque, dt);
 
   // 4. Apply; the drag on the chassis, the reactions of drive and brake too.

@@ -45,8 +45,8 @@ void Driver::demand(double t, const PlantState& s, double /*dt*/, DriverDemand& 
   const DriverSpec& dr = sc_.driver;
   if (n_wheels_ == 1) {
     // Quarter car: the schedules are the wheel's torques.
-    d.wheels[0].brake = dr.brake_torque(t);
-    d.wheels[0].drive = dr.drive_torque(t);
+    d.wheels[0].brake = dr.brake_torque(t, brake_cursor_);
+    d.wheels[0].drive = dr.drive_torque(t, drive_cursor_);
     d.braking = d.wheels[0].brake > 0.0;
     return;
   }

@@ -5,7 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace tl {
 namespace {
@@ -293,5 +298,57 @@ TEST(Hostile, ACheckerboardCellIndexCannotOverflow) {
   EXPECT_TRUE(mu == 0.2 || mu == 1.0);
 }
 
+// Schedule's cursor call gives the plain call's double, bit for bit, whatever the cursor
+// holds (stale, out of range, another schedule's), for x forwards, backwards, on and
+// between breakpoints, before and after them, and for both kinds; the same for Road::mu.
+TEST(Schedule, CursorGivesTheSameBits) {
+  auto bits = [](double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  };
+  const std::vector<std::vector<std::pair<double, double>>> sets = {
+      {},
+      {{0.0, 0.8}},
+      {{0.0, 0.0}, {1.0, 0.0}, {1.5, 6000.0}, {4.0, 6000.0}},
+      {{0.0, 0.8}, {2.0, 0.4}, {2.8, 1.0}},
+      {{-1.0, -0.0}, {0.5, 3.0}, {0.75, -0.0}, {1.0, -2.5}, {3.0, 1e-300}, {7.0, 1e300}},
+  };
+  std::vector<double> xs;
+  for (int k = -200; k <= 1000; ++k) xs.push_back(k * 0.0073);
+  for (const auto& pts : sets)
+    for (const auto& p : pts) {
+      xs.push_back(p.first);
+      xs.push_back(std::nextafter(p.first, -1e9));
+      xs.push_back(std::nextafter(p.first, 1e9));
+    }
+  std::vector<double> order;  // a jumble: stride 389 through xs (coprime to its size or not, every x once per stride class)
+  for (std::size_t k0 = 0; k0 < 389; ++k0)
+    for (std::size_t k = k0; k < xs.size(); k += 389) order.push_back(xs[k]);
+  std::vector<double> back(xs.rbegin(), xs.rend());
+  long checked = 0;
+  for (const Schedule::Kind kind : {Schedule::Kind::Linear, Schedule::Kind::Constant})
+    for (const auto& pts : sets) {
+      const Schedule s{kind, pts};
+      for (std::size_t start : {std::size_t{0}, std::size_t{1}, std::size_t{4}, std::size_t{99}})
+        for (const auto* seq : {&xs, &order, &back}) {
+          std::size_t cursor = start;
+          for (double x : *seq) {
+            ASSERT_EQ(bits(s(x, cursor)), bits(s(x))) << "x = " << x;
+            ++checked;
+          }
+        }
+      Road r;
+      r.mu_time = s;
+      std::size_t cursor = 0;
+      for (double x : xs) ASSERT_EQ(bits(r.mu(x, 0.0, 0.0, cursor)), bits(r.mu(x, 0.0))) << "t = " << x;
+      r.has_zones = true;
+      r.mu_zones = s;
+      for (double x : back) ASSERT_EQ(bits(r.mu(0.0, x, 0.0, cursor)), bits(r.mu(0.0, x))) << "x = " << x;
+    }
+  EXPECT_GT(checked, 50000);
+}
+
 }  // namespace
 }  // namespace tl
+

@@ -56,6 +56,12 @@ struct Road {
     }
     return has_zones ? mu_zones(x) : mu_time(t);
   }
+  /// The same value, bit for bit, with a caller's cursor into the schedule it reads
+  /// (Schedule's cursor call; the areas, where there are any, as above).
+  double mu(double t, double x, double y, std::size_t& cursor) const {
+    if (!areas.empty()) return mu(t, x, y);
+    return has_zones ? mu_zones(x, cursor) : mu_time(t, cursor);
+  }
 };
 
 }  // namespace tl

@@ -1,6 +1,7 @@
 // Time (or distance) schedules given as breakpoints in a scenario file.
 #pragma once
 
+#include <cstddef>
 #include <utility>
 #include <vector>
 
@@ -18,6 +19,10 @@ struct Schedule {
 
   static Schedule constant(double y) { return Schedule{Kind::Constant, {{0.0, y}}}; }
   double operator()(double x) const;
+  /// The same value, bit for bit, with a caller's cursor: the index of the segment the last
+  /// call fell in, tried first (a time schedule read every step stays in one segment for
+  /// many steps); a miss searches as the plain call does and moves the cursor there.
+  double operator()(double x, std::size_t& cursor) const;
   bool is_constant() const { return points.size() <= 1; }
 };
 

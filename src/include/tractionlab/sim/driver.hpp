@@ -38,6 +38,7 @@ class Driver {
   int n_wheels_ = 1;
   double front_share_ = 0.0;  // share of the engine torque on the front axle
   Steering steering_ = Steering::OpenLoop;
+  std::size_t brake_cursor_ = 0, drive_cursor_ = 0;  // the quarter car's schedule cursors
 };
 
 }  // namespace tl
