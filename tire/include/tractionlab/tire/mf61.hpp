@@ -24,6 +24,8 @@
 //  - Outputs: forces and moments on the tire at the contact point, ISO-W, N and N m.
 #pragma once
 
+#include <cstdint>
+
 #include "tractionlab/tire/tir.hpp"
 
 namespace tl::tire {
@@ -98,5 +100,33 @@ struct MfLongitudinal {
   double fx = 0, mux = 0, kxk = 0;  ///< N, 1, N (as MfOutput)
 };
 MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, const MfOptions& options = {});
+
+/// The load-dependent terms of the longitudinal force (mu_x, C_x, D_x, K_xk, B_x, S_Hx and
+/// S_Vx before the low-speed reduction, E_x's load factor, E_xa, B_xa's camber factor),
+/// kept by a caller that evaluates one tire many times at a load that seldom changes (the
+/// quarter car: F_z takes a few values over a manoeuvre). They are reused only where every
+/// double they are computed from has the same bits (F_z, dpi, lambda*_mux, lambda'_mux,
+/// gamma, gamma*, the parameter set, the MF version and the curvature limit), so the
+/// result is the same doubles as without the memo. Empty when default-constructed.
+struct MfLoadTerms {
+  double mux, cx, dx, kxk, bx, shx, svx, ex_load, exa, bxa_load;  ///< no initialisers: a local is written whole
+};
+struct MfLoadMemo {
+  const void* params = nullptr;  ///< the MfParams of the stored terms; nullptr: nothing stored
+  std::uint64_t key[6] = {};     ///< the bits of F_z, dpi, lambda*_mux, lambda'_mux, gamma, gamma*
+  unsigned flags = 0;            ///< MF 5.2 form (bit 0), curvature limit (bit 1)
+  MfLoadTerms terms{};
+  /// The operating point after the input processing (clamps, F_z0', dfz, dpi, alpha*,
+  /// gamma*, lambda*_mu), kept where neither MF's low-speed model nor LMUV is on: reused
+  /// for the same bits of F_z, pressure, alpha, gamma, the LMUX factor and sgn(V_cx) (and
+  /// the same options), with kappa and V_cx of the call; the load terms above are then
+  /// those of this point. Opaque (tire/mf61.cpp's own struct).
+  bool point_valid = false;
+  std::uint64_t point_key[6] = {};
+  unsigned point_flags = 0;
+  alignas(double) unsigned char point[256] = {};
+};
+/// evaluate_longitudinal() with the caller's memo of the load terms (the same doubles).
+MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, const MfOptions& options, MfLoadMemo& memo);
 
 }  // namespace tl::tire
