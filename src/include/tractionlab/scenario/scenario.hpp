@@ -278,7 +278,11 @@ class ParsedScenario {
  public:
   ParsedScenario(std::string text, std::string file);
   Scenario load(const std::vector<Override>& overrides) const;
-  /// load(), and keep what it did with the overrides' keys for known_valid().
+  /// load(), and keep what it did with the overrides' keys for known_valid(). Once a
+  /// check_load() has succeeded, load() and check_load() of overrides that known_valid()
+  /// accepts and that change no `controller` key give that scenario with the new numbers
+  /// and its derived values recomputed (the same scenario a load gives; a sweep's run
+  /// without a load, docs/campaigns.md).
   Scenario check_load(const std::vector<Override>& overrides) const;
   /// True where a load with these overrides is known to succeed: they differ from
   /// those of the last check_load() that succeeded (or the last known_valid() that was
