@@ -52,26 +52,29 @@ tire::MfOutput tir_longitudinal(const QuarterCarParams& p, double s, double fz, 
   return tir_combined(p, s, 0.0, fz, v, mu);
 }
 
-tire::MfLongitudinal tir_fx(const QuarterCarParams& p, double s, double fz, double v, double mu) {
+namespace {
+// The .tir tire's pure longitudinal point at slip s (paper's sign), load fz, speed v and road mu.
+struct TirPoint {
   tire::MfInput in;
-  in.fz = fz;
-  in.kappa = tire::kappa_from_slip(s);
-  in.vx = std::abs(v);
-  in.pressure = p.tir_pressure;
-  tire::MfOptions o = p.mf;
-  o.mu_ratio = mu / p.tire.mu0;
-  return tire::evaluate_longitudinal(*p.tir, in, o);
+  tire::MfOptions o;
+  TirPoint(const QuarterCarParams& p, double s, double fz, double v, double mu) : o(p.mf) {
+    in.fz = fz;
+    in.kappa = tire::kappa_from_slip(s);
+    in.vx = std::abs(v);
+    in.pressure = p.tir_pressure;
+    o.mu_ratio = mu / p.tire.mu0;
+  }
+};
+}  // namespace
+
+tire::MfLongitudinal tir_fx(const QuarterCarParams& p, double s, double fz, double v, double mu) {
+  const TirPoint t(p, s, fz, v, mu);
+  return tire::evaluate_longitudinal(*p.tir, t.in, t.o);
 }
 
 tire::MfLongitudinal tir_fx(const QuarterCarParams& p, double s, double fz, double v, double mu, tire::MfLoadMemo& memo) {
-  tire::MfInput in;
-  in.fz = fz;
-  in.kappa = tire::kappa_from_slip(s);
-  in.vx = std::abs(v);
-  in.pressure = p.tir_pressure;
-  tire::MfOptions o = p.mf;
-  o.mu_ratio = mu / p.tire.mu0;
-  return tire::evaluate_longitudinal(*p.tir, in, o, memo);
+  const TirPoint t(p, s, fz, v, mu);
+  return tire::evaluate_longitudinal(*p.tir, t.in, t.o, memo);
 }
 
 tire::MfOutput tir_combined(const QuarterCarParams& p, double s, double alpha_mf, double fz, double v, double mu) {
