@@ -29,10 +29,12 @@ inline bool hold_engaged(bool& holding, double mean, double vstar, double hold_s
 
 namespace tl::ctrl {
 
-/// The baselines' held brake, N m: `fraction` times the learned mean. While holding, a sensed
-/// slip s above `deep` (1) dumps (0 N m) and lowers the mean by `fraction` once, and the dump
-/// lasts until s is back under `stable`: a held brake above what the tire gives (a load or a
-/// friction the mean did not see) is seen as a wheel running into slip, and is stepped down.
+/// The held brake, N m: `fraction` times the learned mean. While holding, a sensed slip s above
+/// `deep` (1) dumps (0 N m) and lowers the mean by `fraction` once, and the dump lasts until s
+/// is back under `stable`: a held brake above what the tire gives (a load or a friction the
+/// mean did not see) is seen as a wheel running into slip, and is stepped down. The baselines
+/// dump above 2 lambda (2 s_ref) until under lambda; adaptive_smc with `hold_release_slip` uses
+/// that one slip for both edges.
 inline double held_brake(double& mean, bool& dumping, double fraction, double s, double deep, double stable) {
   if (!dumping && s > deep) {
     dumping = true;
