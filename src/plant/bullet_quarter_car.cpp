@@ -183,7 +183,9 @@ void BulletQuarterCar::read_state() {
   set_state(s_, p_, ts_, xw.x(), xw.z() + hub_offset_, wheel_->getLinearVelocity().x(), wheel_->getAngularVelocity().y(), xw);
 }
 
-void BulletQuarterCar::step(std::span<const WheelActuation> acts, double /*steer*/, double dt) {
+// Flattened: the force element and the tire below it inline into the tick (no calls,
+// no forces passed through memory; the same operations in the same order).
+[[gnu::flatten]] void BulletQuarterCar::step(std::span<const WheelActuation> acts, double /*steer*/, double dt) {
   const WheelActuation& act = acts[0];
   const btVector3 hub = wheel_->getCenterOfMassPosition();
   const btVector3 hub_vel = wheel_->getLinearVelocity();

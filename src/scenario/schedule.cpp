@@ -18,18 +18,24 @@ double Schedule::operator()(double x) const {
 }
 
 double Schedule::operator()(double x, std::size_t& cursor) const {
+  // The last call's segment [x_i, x_{i+1}) first (x_0 itself is the hold before the first
+  // breakpoint, as below): the value of the plain call, whose search ends in that segment.
+  const std::size_t i0 = cursor;
+  if (i0 + 1 < points.size() && points[i0].first <= x && x < points[i0 + 1].first && (i0 > 0 || points[0].first < x)) {
+    const auto& a = points[i0];
+    if (kind == Kind::Constant) return a.second;
+    const auto& b = points[i0 + 1];
+    return a.second + (b.second - a.second) * (x - a.first) / (b.first - a.first);
+  }
   if (points.empty()) return 0.0;
   if (x <= points.front().first) return points.front().second;
   if (x >= points.back().first) return points.back().second;
   // x lies in [i, i+1): the segment the plain call finds (the first breakpoint strictly
-  // after x is i+1), found here by the cursor when x is still in the last call's segment.
-  std::size_t i = cursor;
-  if (!(i + 1 < points.size() && points[i].first <= x && x < points[i + 1].first)) {
-    auto it = std::upper_bound(points.begin(), points.end(), x,
-                               [](double v, const std::pair<double, double>& p) { return v < p.first; });
-    i = static_cast<std::size_t>(it - points.begin()) - 1;
-    cursor = i;
-  }
+  // after x is i+1).
+  auto it = std::upper_bound(points.begin(), points.end(), x,
+                             [](double v, const std::pair<double, double>& p) { return v < p.first; });
+  const std::size_t i = static_cast<std::size_t>(it - points.begin()) - 1;
+  cursor = i;
   const auto& a = points[i];
   if (kind == Kind::Constant) return a.second;
   const auto& b = points[i + 1];

@@ -39,7 +39,8 @@ DriverDemand Driver::demand(double t, const PlantState& s, double dt) {
   return d;
 }
 
-void Driver::demand(double t, const PlantState& s, double /*dt*/, DriverDemand& d) {
+// Flattened: the schedules inline (read every step).
+[[gnu::flatten]] void Driver::demand(double t, const PlantState& s, double /*dt*/, DriverDemand& d) {
   d.wheels.resize(static_cast<std::size_t>(n_wheels_));
   d.steer = 0.0;
   const DriverSpec& dr = sc_.driver;
