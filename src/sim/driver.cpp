@@ -41,7 +41,7 @@ DriverDemand Driver::demand(double t, const PlantState& s, double dt) {
 
 // Flattened: the schedules inline (read every step).
 [[gnu::flatten]] void Driver::demand(double t, const PlantState& s, double /*dt*/, DriverDemand& d) {
-  d.wheels.resize(static_cast<std::size_t>(n_wheels_));
+  if (d.wheels.size() != static_cast<std::size_t>(n_wheels_)) d.wheels.resize(static_cast<std::size_t>(n_wheels_));
   d.steer = 0.0;
   const DriverSpec& dr = sc_.driver;
   if (n_wheels_ == 1) {
