@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <new>
+#include <cstddef>
 #include <numbers>
 #include <type_traits>
 
@@ -225,6 +225,13 @@ double exp_memo(double x) {
 }
 
 // The terms of longitudinal() that depend on the load, pressure, friction scaling and
+// camber alone (mu_x, C_x, D_x, K_xk, B_x, S_Hx and S_Vx before the low-speed reduction,
+// E_x's load factor, E_xa, B_xa's camber factor).
+struct MfLoadTerms {
+  double mux, cx, dx, kxk, bx, shx, svx, ex_load, exa, bxa_load;  // no initialisers: a local is written whole
+};
+
+// The terms of longitudinal() that depend on the load, pressure, friction scaling and
 // camber alone (not on the slip or the low-speed reduction), in its arithmetic.
 // (Inlined: evaluate()'s car path calls it once per call and keeps its terms in registers.)
 [[gnu::always_inline]] inline void load_terms(const MfParams& p, bool mf5, bool lim, const Point& s, MfLoadTerms& L) {
@@ -249,32 +256,10 @@ double exp_memo(double x) {
   L.bxa_load = p.RBX1 + p.RBX3 * sq(s.gstar);  // 4.E54's first factor
 }
 
-std::uint64_t bits_of(double x) {
-  std::uint64_t b;
-  std::memcpy(&b, &x, sizeof b);
-  return b;
-}
-
-// load_terms() into `memo` unless it holds them for exactly these inputs (the same bits).
-void load_terms_memo(const MfParams& p, bool mf5, bool lim, const Point& s, MfLoadMemo& memo) {
-  const std::uint64_t key[6] = {bits_of(s.fz), bits_of(s.dpi), bits_of(s.lmux_star),
-                                bits_of(s.lmux_prime), bits_of(s.gamma), bits_of(s.gstar)};
-  const unsigned flags = (mf5 ? 1u : 0u) | (lim ? 2u : 0u);
-  if (memo.params == &p && memo.flags == flags && key[0] == memo.key[0] && key[1] == memo.key[1] &&
-      key[2] == memo.key[2] && key[3] == memo.key[3] && key[4] == memo.key[4] && key[5] == memo.key[5])
-    return;
-  load_terms(p, mf5, lim, s, memo.terms);
-  memo.params = &p;
-  memo.flags = flags;
-  std::memcpy(memo.key, key, sizeof key);
-}
-
-// `known`: the load terms of `s`, already in the caller's memo (prepare_memo()).
 template <class Terms>
-[[gnu::always_inline]] inline FxResult longitudinal(const MfParams& p, bool mf5, bool lim, const Point& s, Terms& T, const MfLoadTerms* known = nullptr) {
-  MfLoadTerms local;
-  if (!known) load_terms(p, mf5, lim, s, local);
-  const MfLoadTerms& L = known ? *known : local;
+[[gnu::always_inline]] inline FxResult longitudinal(const MfParams& p, bool mf5, bool lim, const Point& s, Terms& T) {
+  MfLoadTerms L;
+  load_terms(p, mf5, lim, s, L);
   // Pure longitudinal force, 4.E9-4.E18 (the load terms: load_terms()).
   T.cx = L.cx;  // 4.E11
   const double mux = L.mux;  // 4.E13
@@ -605,80 +590,84 @@ MfOutput evaluate(const TirFile& tire, const MfInput& in, const MfOptions& o) {
 }
 
 namespace {
-static_assert(std::is_trivially_copyable_v<Point> && sizeof(Point) <= sizeof(MfLoadMemo::point) &&
-              alignof(Point) <= alignof(double));
-
-// prepare(in, lmu_scale, with_mz = false) through the memo, leaving the load terms of the
-// point in the memo too. Where neither the low-speed model nor LMUV runs, prepare() reads
-// kappa and V_cx only for Point::kappa (clamped), ::ukappa and ::vx, and V_cx's sign
-// for alpha* and flip_fy; every other field is a function of F_z, the pressure, alpha,
-// gamma, lmu_scale, sgn(V_cx), the options and the parameters, so a point stored for the
-// same bits of these is what prepare() returns, with the call's kappa and V_cx put in.
-const Point& prepare_memo(const TirFile& t, const MfInput& in, const MfOptions& o, double lmu_scale, bool mf5,
-                          bool lim, MfLoadMemo& m) {
-  const MfParams& p = t.p;
-  const bool fast = !(o.low_speed && p.VXLOW > 0.0) && !(p.LMUV != 0.0 && p.LONGVL > 0.0);
-  // The point lives in the memo's storage (a Point is trivially copyable: a copied memo
-  // holds a copy of it); on a hit only the slip and the speed are written.
-  if (!fast) {
-    m.point_valid = false;  // the load terms below are no longer those of a stored point
-    const Point& s = *::new (static_cast<void*>(m.point)) Point(prepare(t, in, o, lmu_scale, false));
-    load_terms_memo(p, mf5, lim, s, m);
-    return s;
-  }
-  const std::uint64_t key[6] = {bits_of(in.fz),    bits_of(in.pressure), bits_of(in.alpha),
-                                bits_of(in.gamma), bits_of(lmu_scale),   bits_of(sgn(in.vx))};
-  const unsigned flags = (o.clamp_inputs ? 1u : 0u) | (o.use_alpha_star ? 2u : 0u) | (mf5 ? 4u : 0u) | (lim ? 8u : 0u);
-  if (m.point_valid && m.params == &p && m.point_flags == flags && key[0] == m.point_key[0] &&
-      key[1] == m.point_key[1] && key[2] == m.point_key[2] && key[3] == m.point_key[3] && key[4] == m.point_key[4] &&
-      key[5] == m.point_key[5]) {
-    Point& s = *std::launder(reinterpret_cast<Point*>(m.point));
-    s.vx = in.vx;
-    s.ukappa = in.kappa;
-    s.kappa = o.clamp_inputs ? std::clamp(in.kappa, p.KPUMIN, p.KPUMAX) : in.kappa;
-    return s;
-  }
-  const Point& s = *::new (static_cast<void*>(m.point)) Point(prepare(t, in, o, lmu_scale, false));
-  load_terms_memo(p, mf5, lim, s, m);
-  std::memcpy(m.point_key, key, sizeof key);
-  m.point_flags = flags;
-  m.point_valid = true;
-  return s;
-}
-
-MfLongitudinal longitudinal_only(const TirFile& tire, const MfInput& in, const MfOptions& o, MfLoadMemo* memo) {
+MfLongitudinal longitudinal_only(const TirFile& tire, const MfInput& in, const MfOptions& o) {
   // evaluate()'s path to fx, mux and kxk, term for term (the same doubles).
   MfLongitudinal out;
   const double r = o.mu_ratio;
   if (!(r > 0.0 && std::isfinite(r))) return out;
   const FrictionEntry fe = friction_entry(in, o, r);
-  const MfInput& stretched = fe.stretched;
-  const double lmu = fe.lmu, scale = fe.scale;
   // lmu is 1 but with ScalingFactors; SimilarityPacejka evaluates at the stretched input.
-  const MfInput& pin = o.friction == RoadFriction::SimilarityPacejka ? stretched : in;
+  const MfInput& pin = o.friction == RoadFriction::SimilarityPacejka ? fe.stretched : in;
   const bool mf5 = is_mf5(tire.version), lim = o.limit_curvature;
   LonTerms T;
-  FxResult lon;
-  if (memo) {
-    const Point& sf = prepare_memo(tire, pin, o, lmu, mf5, lim, *memo);
-    lon = longitudinal(tire.p, mf5, lim, sf, T, &memo->terms);
-  } else {
-    const Point sf = prepare(tire, pin, o, lmu, false);
-    lon = longitudinal(tire.p, mf5, lim, sf, T);
-  }
-  out.fx = scale * lon.fx;
-  out.mux = scale * lon.mux;
+  const Point sf = prepare(tire, pin, o, fe.lmu, false);
+  const FxResult lon = longitudinal(tire.p, mf5, lim, sf, T);
+  out.fx = fe.scale * lon.fx;
+  out.mux = fe.scale * lon.mux;
   out.kxk = (o.friction == RoadFriction::SimilarityLinear ? r : 1.0) * lon.kxk;
   return out;
+}
+
+// Fills the memo for `in` and `o` (the key of mf61_detail::matches()): longitudinal_only()'s terms that do not read
+// kappa (in.vx only through its sign), computed as there.
+void fill_memo(const TirFile& tire, const MfInput& in, const MfOptions& o, MfLoadMemo& m) {
+  const MfParams& p = tire.p;
+  m = MfLoadMemo{};
+  m.tire = &tire;
+  m.key[0] = mf61_detail::bits(in.fz);
+  m.key[1] = mf61_detail::bits(in.pressure);
+  m.key[2] = mf61_detail::bits(in.alpha);
+  m.key[3] = mf61_detail::bits(in.gamma);
+  std::memcpy(&m.key[4], &o, 2 * sizeof(std::uint64_t));  // the flags and the method; mu_ratio
+  m.vx_sign = mf61_detail::sign(in.vx);
+  const bool fast = !(o.low_speed && p.VXLOW > 0.0) && !(p.LMUV != 0.0 && p.LONGVL > 0.0);
+  const double r = o.mu_ratio;
+  m.hot = fast && r > 0.0 && std::isfinite(r);  // else longitudinal_only() (no force without friction)
+  if (!m.hot) return;
+  const FrictionEntry fe = friction_entry(in, o, r);
+  const MfInput& pin = o.friction == RoadFriction::SimilarityPacejka ? fe.stretched : in;
+  const bool mf5 = is_mf5(tire.version), lim = o.limit_curvature;
+  // prepare() reads kappa only for Point::kappa (clamped) and ::ukappa, V_cx only for
+  // ::vx and through its sign (alpha*, flip_fy); on this path s.low is false.
+  const Point s = prepare(tire, pin, o, fe.lmu, false);
+  MfLoadTerms L;
+  load_terms(p, mf5, lim, s, L);
+  m.r = r;
+  m.stretch = o.friction == RoadFriction::SimilarityPacejka;
+  m.flip = s.vx < 0.0;
+  m.kappa_lo = o.clamp_inputs ? p.KPUMIN : -std::numeric_limits<double>::infinity();
+  m.kappa_hi = o.clamp_inputs ? p.KPUMAX : std::numeric_limits<double>::infinity();
+  m.cx = L.cx;
+  m.dx = L.dx;
+  m.bx = L.bx;
+  m.shx = L.shx;
+  m.svx = L.svx;
+  const double sgn_of[3] = {-1.0, 0.0, 1.0};  // sgn(kx), kx = kappa + S_Hx
+  for (int i = 0; i < 3; ++i) {
+    double ex = L.ex_load * (1.0 - p.PEX4 * sgn_of[i]) * p.LEX;  // 4.E14
+    if (lim && ex > 1.0) ex = 1.0;
+    m.ex[i] = ex;
+  }
+  m.exa = L.exa;
+  m.bxa_load = L.bxa_load;
+  m.astar = s.astar;
+  m.gxa_one = s.astar == 0.0 && std::isfinite(p.RCX1) && std::isfinite(L.exa) &&
+              std::isfinite(std::abs(L.bxa_load) * std::abs(p.LXAL) * std::abs(p.RHX1));  // gxa_is_one but kappa's part
+  m.scale = fe.scale;
+  m.mux_out = fe.scale * L.mux;
+  m.kxk_out = (o.friction == RoadFriction::SimilarityLinear ? r : 1.0) * L.kxk;
 }
 }  // namespace
 
 MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, const MfOptions& o) {
-  return longitudinal_only(tire, in, o, nullptr);
+  return longitudinal_only(tire, in, o);
 }
 
-MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, const MfOptions& o, MfLoadMemo& memo) {
-  return longitudinal_only(tire, in, o, &memo);
+MfLongitudinal mf61_detail::evaluate_longitudinal_refill(const TirFile& tire, const MfInput& in, const MfOptions& o,
+                                                         MfLoadMemo& m) {
+  if (!matches(tire, in, o, m)) fill_memo(tire, in, o, m);
+  if (!m.hot) return longitudinal_only(tire, in, o);
+  return from_memo(tire.p, m, in.kappa);
 }
 
 }  // namespace tl::tire

@@ -12,8 +12,9 @@ double fade(double v, double speed) { return std::clamp(v / speed, -1.0, 1.0); }
 // The element (force_element.hpp), with or without the lateral channel. One body for
 // both so that the quarter car and the car run the same arithmetic; kLateral only adds
 // the lateral slip, the combined-slip forces and the lateral damping.
+// Inlined into each caller (the quarter car's call passes its kinematics in registers).
 template <bool kLateral>
-ContactForces element(const QuarterCarParams& p, const LateralChannel* lc, ContactState& cs,
+[[gnu::always_inline]] inline ContactForces element(const QuarterCarParams& p, const LateralChannel* lc, ContactState& cs,
                       const ContactKinematics& k, double brake_capacity, double drive_torque) {
   tire::TransientState& ts = cs.transient;
   const double fz = k.fz, mu = k.mu, dt = k.dt, v_s = k.v_s, v_ref = k.v_ref;

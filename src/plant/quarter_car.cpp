@@ -52,29 +52,10 @@ tire::MfOutput tir_longitudinal(const QuarterCarParams& p, double s, double fz, 
   return tir_combined(p, s, 0.0, fz, v, mu);
 }
 
-namespace {
-// The .tir tire's pure longitudinal point at slip s (paper's sign), load fz, speed v and road mu.
-struct TirPoint {
-  tire::MfInput in;
-  tire::MfOptions o;
-  TirPoint(const QuarterCarParams& p, double s, double fz, double v, double mu) : o(p.mf) {
-    in.fz = fz;
-    in.kappa = tire::kappa_from_slip(s);
-    in.vx = std::abs(v);
-    in.pressure = p.tir_pressure;
-    o.mu_ratio = mu / p.tire.mu0;
-  }
-};
-}  // namespace
 
 tire::MfLongitudinal tir_fx(const QuarterCarParams& p, double s, double fz, double v, double mu) {
-  const TirPoint t(p, s, fz, v, mu);
+  const quarter_car_detail::TirPoint t(p, s, fz, v, mu);
   return tire::evaluate_longitudinal(*p.tir, t.in, t.o);
-}
-
-tire::MfLongitudinal tir_fx(const QuarterCarParams& p, double s, double fz, double v, double mu, tire::MfLoadMemo& memo) {
-  const TirPoint t(p, s, fz, v, mu);
-  return tire::evaluate_longitudinal(*p.tir, t.in, t.o, memo);
 }
 
 tire::MfOutput tir_combined(const QuarterCarParams& p, double s, double alpha_mf, double fz, double v, double mu) {

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <memory>
 #include <cstdio>
 #include <unistd.h>
 #include <filesystem>
@@ -116,6 +119,78 @@ TEST(TirTire, QuarterCarForceIsTheMf61Force) {
       }
     }
   }
+}
+
+// The quarter car's memo of the .tir load terms (ContactState::mf_memo, tire::MfLoadMemo)
+// carried from call to call gives the same bits as a fresh memo and as no memo, while the
+// load, the pressure, the road friction, the direction of travel, the options and the
+// file change between calls (each case repeated, so the memo is both reused and refilled).
+TEST(TirTire, QuarterCarMemoIsTheUnmemoisedForceBitForBit) {
+  const std::string file = std::string(TL_SOURCE_DIR) + "/scenarios/paper/q.yaml";
+  const Scenario sc = load_scenario_text(scenario_text("../tires/MagicFormula61_Parameters.tir"), file);
+  QuarterCarParams p = quarter_car_params(sc);
+  ASSERT_TRUE(p.tir);
+  // A second file object with the same text but one parameter changed (another address).
+  auto other = std::make_shared<tire::TirFile>(*p.tir);
+  other->p.PKX1 *= 1.1;
+  other->p.PDX1 *= 0.95;
+  const std::shared_ptr<const tire::TirFile> files[2] = {p.tir, other};
+  auto bits = [](double x) {
+    std::uint64_t u = 0;
+    std::memcpy(&u, &x, sizeof u);
+    return u;
+  };
+  ContactState carried, fresh;
+  tire::MfLoadMemo memo;
+  std::uint64_t lcg = 12345;
+  auto pick = [&lcg](int n) {
+    lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<int>((lcg >> 33) % static_cast<std::uint64_t>(n));
+  };
+  const double loads[] = {6749.280000000001, 6749.280000000002, 3000.0, 0.0, 25000.0};
+  const double pressures[] = {0.0, 2.2e5, 2.6e5};
+  const double mus[] = {0.8, 0.5, 1.1, 0.0};
+  const double speeds[] = {20.0, -7.0, 0.5, 0.0, 1e-3};
+  const tire::RoadFriction methods[] = {tire::RoadFriction::ScalingFactors, tire::RoadFriction::SimilarityLinear,
+                                        tire::RoadFriction::SimilarityPacejka};
+  int n = 0;
+  for (int i = 0; i < 6000; ++i) {
+    // Change one input in four calls on average, each of them by turns.
+    if (pick(4) == 0) {
+      switch (pick(8)) {
+        case 0: p.tir = files[pick(2)]; break;
+        case 1: p.tir_pressure = pressures[pick(3)]; break;
+        case 2: p.mf.friction = methods[pick(3)]; break;
+        case 3: p.mf.clamp_inputs = !p.mf.clamp_inputs; break;
+        case 4: p.mf.limit_curvature = !p.mf.limit_curvature; break;
+        case 5: p.mf.use_alpha_star = !p.mf.use_alpha_star; break;
+        case 6: p.mf.low_speed = !p.mf.low_speed; break;
+        default: break;
+      }
+    }
+    const double fz = loads[pick(5)], mu = mus[pick(4)], v = speeds[pick(5)];
+    const double s = -1.2 + 0.3 * pick(10);  // -1.2 .. 1.5: past KPUMIN and KPUMAX
+    const tire::MfLongitudinal a = tir_fx(p, s, fz, v, mu, memo);
+    const tire::MfLongitudinal b = tir_fx(p, s, fz, v, mu);
+    ASSERT_EQ(bits(a.fx), bits(b.fx)) << i << " fz " << fz << " s " << s << " v " << v << " mu " << mu;
+    ASSERT_EQ(bits(a.mux), bits(b.mux)) << i;
+    ASSERT_EQ(bits(a.kxk), bits(b.kxk)) << i;
+    // The whole element (the low-speed path reads mu_x and K_xk at zero slip too).
+    const double omega = (1.0 - 0.1 * pick(12)) * v / p.radius, brake = 300.0 * pick(3);
+    fresh = carried;
+    fresh.mf_memo = tire::MfLoadMemo{};
+    const ContactForces fa = force_element(p, carried, v, omega, fz, mu, brake, 0.0, 0.001);
+    const ContactForces fb = force_element(p, fresh, v, omega, fz, mu, brake, 0.0, 0.001);
+    ASSERT_EQ(bits(fa.fx), bits(fb.fx)) << i;
+    ASSERT_EQ(bits(fa.torque_other), bits(fb.torque_other)) << i;
+    ASSERT_EQ(bits(fa.brake), bits(fb.brake)) << i;
+    ASSERT_EQ(bits(carried.transient.slip), bits(fresh.transient.slip)) << i;
+    ASSERT_EQ(bits(carried.transient.force_slip), bits(fresh.transient.force_slip)) << i;
+    ASSERT_EQ(carried.wheel_held, fresh.wheel_held) << i;
+    if (!std::isfinite(carried.transient.slip)) carried = ContactState{};  // keep the state in range
+    ++n;
+  }
+  EXPECT_EQ(n, 6000);
 }
 
 TEST(TirTire, TheControllersCurveIsTheFitOfTheFile) {

@@ -610,6 +610,63 @@ TEST(Mf61Longitudinal, MemoGivesTheSameBits) {
   EXPECT_EQ(n, 4 * 3 * 3 * 2 * 5 * 2 * 3 * 6 * 2);
 }
 
+// The memo as the inputs change one at a time in a random order (so most calls reuse it
+// and every input in turn invalidates it): load, pressure, slip angle, camber, the sign and
+// size of V_cx, road friction (ratio and method), each option (alpha* included), the file;
+// evaluate()'s F_x, mu_x and K_xk bit for bit at every call.
+TEST(Mf61Longitudinal, MemoFollowsEveryInputChange) {
+  const std::string text = with_value(slurp(kData), "FITTYP", "6");
+  const TirFile mf52 = parse_tir(text, "mf52.tir");
+  const TirFile* files[] = {&sample(), &mf52};
+  auto bits = [](double x) {
+    std::uint64_t u = 0;
+    std::memcpy(&u, &x, sizeof u);
+    return u;
+  };
+  std::uint64_t lcg = 987654321;
+  auto pick = [&lcg](int n) {
+    lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<int>((lcg >> 33) % static_cast<std::uint64_t>(n));
+  };
+  const double loads[] = {6749.280000000001, 6749.280000000002, 800.0, 0.0, 30000.0};
+  const double pressures[] = {0.0, 2.2e5, 2.6e5};
+  const double alphas[] = {0.0, -0.0, 0.05, -0.1};
+  const double gammas[] = {0.0, 0.02, -0.03};
+  const double speeds[] = {16.6, 0.3, 0.0, -5.0, -0.0};
+  const double ratios[] = {1.0, 0.6, 1.3, 0.0};
+  const RoadFriction methods[] = {RoadFriction::ScalingFactors, RoadFriction::SimilarityLinear,
+                                  RoadFriction::SimilarityPacejka};
+  MfOptions o;
+  MfInput in = at(loads[0], 0.0, 0.0);
+  const TirFile* t = files[0];
+  tl::tire::MfLoadMemo memo;
+  for (int i = 0; i < 20000; ++i) {
+    switch (pick(14)) {
+      case 0: in.fz = loads[pick(5)]; break;
+      case 1: in.pressure = pressures[pick(3)]; break;
+      case 2: in.alpha = alphas[pick(4)]; break;
+      case 3: in.gamma = gammas[pick(3)]; break;
+      case 4: in.vx = speeds[pick(5)]; break;
+      case 5: o.mu_ratio = ratios[pick(4)]; break;
+      case 6: o.friction = methods[pick(3)]; break;
+      case 7: o.low_speed = !o.low_speed; break;
+      case 8: o.clamp_inputs = !o.clamp_inputs; break;
+      case 9: o.limit_curvature = !o.limit_curvature; break;
+      case 10: o.use_alpha_star = !o.use_alpha_star; break;
+      case 11: t = files[pick(2)]; break;
+      default: break;  // the slip alone (the quarter car's usual call)
+    }
+    in.kappa = -1.6 + 0.2 * pick(19);  // past KPUMIN and KPUMAX
+    in.vx = pick(8) == 0 ? -in.vx : in.vx;
+    const MfOutput full = evaluate(*t, in, o);
+    const tl::tire::MfLongitudinal lon = tl::tire::evaluate_longitudinal(*t, in, o, memo);
+    ASSERT_EQ(bits(lon.fx), bits(full.fx)) << i << " fz " << in.fz << " kappa " << in.kappa << " alpha " << in.alpha
+                                           << " vx " << in.vx << " ratio " << o.mu_ratio;
+    ASSERT_EQ(bits(lon.mux), bits(full.mux)) << i;
+    ASSERT_EQ(bits(lon.kxk), bits(full.kxk)) << i;
+  }
+}
+
 // evaluate()'s G_xa at alpha* = 0 is 1.0 without 4.E51-4.E54 being evaluated (tire/mf61.cpp,
 // gxa_is_one). Written out here as the book has them, they give exactly 1.0 there (G_xa0 /
 // G_xa0), so the shortcut is the same double, and F_x = G_xa F_x0 is F_x0 to the bit.

@@ -15,8 +15,10 @@
 #pragma once
 
 #include "tractionlab/scenario/scenario.hpp"
+#include <cmath>
 #include <memory>
 
+#include "tractionlab/tire/combined.hpp"
 #include "tractionlab/tire/magic_formula.hpp"
 #include "tractionlab/tire/mf61.hpp"
 #include "tractionlab/tire/transient.hpp"
@@ -53,8 +55,29 @@ struct QuarterCarParams {
 tire::MfOutput tir_longitudinal(const QuarterCarParams& p, double s, double fz, double v, double mu);
 /// Its fx, mux and kxk alone (tire::evaluate_longitudinal: the same doubles, a third of the work).
 tire::MfLongitudinal tir_fx(const QuarterCarParams& p, double s, double fz, double v, double mu);
+namespace quarter_car_detail {
+/// The .tir tire's pure longitudinal point at slip s (paper's sign), load fz, speed v and
+/// road mu (both tir_fx overloads): kappa = kappa_from_slip(s), vx = |v|, the pressure,
+/// the options with mu_ratio = mu / mu0.
+struct TirPoint {
+  tire::MfInput in;
+  tire::MfOptions o;
+  TirPoint(const QuarterCarParams& p, double s, double fz, double v, double mu) : o(p.mf) {
+    in.fz = fz;
+    in.kappa = tire::kappa_from_slip(s);
+    in.vx = std::abs(v);
+    in.pressure = p.tir_pressure;
+    o.mu_ratio = mu / p.tire.mu0;
+  }
+};
+}  // namespace quarter_car_detail
 /// The same with the caller's memo of the load terms (tire::MfLoadMemo: the same doubles).
-tire::MfLongitudinal tir_fx(const QuarterCarParams& p, double s, double fz, double v, double mu, tire::MfLoadMemo& memo);
+/// Inline: the quarter car's element calls it each step, mostly with the memo's inputs.
+inline tire::MfLongitudinal tir_fx(const QuarterCarParams& p, double s, double fz, double v, double mu,
+                                   tire::MfLoadMemo& memo) {
+  const quarter_car_detail::TirPoint t(p, s, fz, v, mu);
+  return tire::evaluate_longitudinal(*p.tir, t.in, t.o, memo);
+}
 /// The same at the MF 6.1 (ISO) slip angle alpha_mf, rad: the combined-slip operating point of a car's wheel.
 tire::MfOutput tir_combined(const QuarterCarParams& p, double s, double alpha_mf, double fz, double v, double mu);
 

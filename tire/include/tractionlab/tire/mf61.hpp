@@ -24,7 +24,12 @@
 //  - Outputs: forces and moments on the tire at the contact point, ISO-W, N and N m.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 
 #include "tractionlab/tire/tir.hpp"
 
@@ -101,32 +106,88 @@ struct MfLongitudinal {
 };
 MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, const MfOptions& options = {});
 
-/// The load-dependent terms of the longitudinal force (mu_x, C_x, D_x, K_xk, B_x, S_Hx and
-/// S_Vx before the low-speed reduction, E_x's load factor, E_xa, B_xa's camber factor),
-/// kept by a caller that evaluates one tire many times at a load that seldom changes (the
-/// quarter car: F_z takes a few values over a manoeuvre). They are reused only where every
-/// double they are computed from has the same bits (F_z, dpi, lambda*_mux, lambda'_mux,
-/// gamma, gamma*, the parameter set, the MF version and the curvature limit), so the
-/// result is the same doubles as without the memo. Empty when default-constructed.
-struct MfLoadTerms {
-  double mux, cx, dx, kxk, bx, shx, svx, ex_load, exa, bxa_load;  ///< no initialisers: a local is written whole
-};
+/// The caller's memo of evaluate_longitudinal() (the quarter car: one tire evaluated each
+/// step at a load that seldom changes). Where neither MF's low-speed model (options
+/// low_speed with VXLOW > 0) nor LMUV runs, every term of F_x, mu_x and K_xk but the slip's
+/// is a function of the tire, F_z, the pressure, alpha, gamma, the options (mu_ratio
+/// included) and sgn(V_cx) alone: the memo keeps those terms (after the input processing:
+/// clamps, F_z0', dfz, dpi, alpha*, gamma*, lambda*_mu; then mu_x, C_x, D_x, K_xk, B_x,
+/// S_Hx, S_Vx, E_x for each sign of kappa + S_Hx, E_xa, B_xa's camber factor, whether
+/// G_xa = 1 at alpha* = 0, the road-friction scale), keyed by the bits of these inputs and
+/// the address of the TirFile (which must not change in place while a memo refers to it).
+/// A call with the same key evaluates only the slip's part, in the same arithmetic: the
+/// result is the same doubles as without the memo. Elsewhere (the low-speed model or
+/// LMUV on) the memo is not used. Empty when default-constructed; opaque to the caller.
 struct MfLoadMemo {
-  const void* params = nullptr;  ///< the MfParams of the stored terms; nullptr: nothing stored
-  std::uint64_t key[6] = {};     ///< the bits of F_z, dpi, lambda*_mux, lambda'_mux, gamma, gamma*
-  unsigned flags = 0;            ///< MF 5.2 form (bit 0), curvature limit (bit 1)
-  MfLoadTerms terms{};
-  /// The operating point after the input processing (clamps, F_z0', dfz, dpi, alpha*,
-  /// gamma*, lambda*_mu), kept where neither MF's low-speed model nor LMUV is on: reused
-  /// for the same bits of F_z, pressure, alpha, gamma, the LMUX factor and sgn(V_cx) (and
-  /// the same options), with kappa and V_cx of the call; the load terms above are then
-  /// those of this point. Opaque (tire/mf61.cpp's own struct).
-  bool point_valid = false;
-  std::uint64_t point_key[6] = {};
-  unsigned point_flags = 0;
-  alignas(double) unsigned char point[256] = {};
+  const void* tire = nullptr;       ///< the TirFile of the stored terms; nullptr: nothing stored
+  std::uint64_t key[6] = {};        ///< the bits of F_z, pressure, alpha, gamma, the options' flags, mu_ratio
+  int vx_sign = 0;                  ///< sgn(V_cx) (0 for 0 and NaN)
+  /// The slip's part alone: the point is memoised (neither the low-speed model nor LMUV)
+  /// and mu_ratio > 0 and finite (else evaluate_longitudinal() without the memo).
+  bool hot = false;
+  bool stretch = false;             ///< SimilarityPacejka: kappa / mu_ratio
+  bool flip = false;                ///< V_cx < 0: F_x0 changes sign
+  bool gxa_one = false;             ///< G_xa = 1 wherever RBX2 kappa is not NaN (alpha* = 0, finite bounds)
+  double r = 1.0;                   ///< mu_ratio
+  double kappa_lo = 0.0, kappa_hi = 0.0;  ///< KPUMIN, KPUMAX (-+inf without the clamp)
+  double cx = 0.0, dx = 0.0, bx = 0.0, shx = 0.0, svx = 0.0;
+  double ex[3] = {};                ///< E_x (limited) for sgn(kappa + S_Hx) = -1, 0 (or NaN), +1
+  double exa = 0.0, bxa_load = 0.0, astar = 0.0;
+  double scale = 1.0;               ///< the road-friction scale of F_x
+  double mux_out = 0.0, kxk_out = 0.0;  ///< the results mu_x and K_xk
 };
+
+namespace mf61_detail {
+// The memo's key of the options: their four flags and the friction method (8 bytes, no
+// padding), then mu_ratio.
+static_assert(sizeof(MfOptions) == 16 && offsetof(MfOptions, friction) == 4 && offsetof(MfOptions, mu_ratio) == 8 &&
+              sizeof(RoadFriction) == 4 && std::is_trivially_copyable_v<MfOptions>);
+inline std::uint64_t bits(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+inline int sign(double x) { return x > 0.0 ? 1 : (x < 0.0 ? -1 : 0); }
+/// Whether `m` holds the terms of these inputs.
+inline bool matches(const TirFile& tire, const MfInput& in, const MfOptions& o, const MfLoadMemo& m) {
+  std::uint64_t ob[2];
+  std::memcpy(ob, &o, sizeof ob);
+  return m.tire == &tire &&
+         ((bits(in.fz) ^ m.key[0]) | (bits(in.pressure) ^ m.key[1]) | (bits(in.alpha) ^ m.key[2]) |
+          (bits(in.gamma) ^ m.key[3]) | (ob[0] ^ m.key[4]) | (ob[1] ^ m.key[5])) == 0 &&
+         sign(in.vx) == m.vx_sign;
+}
+/// The slip's part of evaluate_longitudinal() from a memo with `hot` set:
+/// 4.E10, 4.E9, 4.E50-4.E54 in tire/mf61.cpp's arithmetic (the same doubles).
+inline MfLongitudinal from_memo(const MfParams& p, const MfLoadMemo& m, double kappa_in) {
+  const double kappa = std::clamp(m.stretch ? kappa_in / m.r : kappa_in, m.kappa_lo, m.kappa_hi);
+  const double kx = kappa + m.shx;                            // 4.E10
+  const double ex = m.ex[kx > 0.0 ? 2 : (kx < 0.0 ? 0 : 1)];  // 4.E14
+  const double bkx = m.bx * kx;
+  double fx0 = m.dx * std::sin(m.cx * std::atan(bkx - ex * (bkx - std::atan(bkx)))) + m.svx;  // 4.E9
+  if (m.flip) fx0 = -fx0;
+  double gxa = 1.0;  // G_xa0 / G_xa0 (tire/mf61.cpp, gxa_is_one)
+  if (!(m.gxa_one && !std::isnan(p.RBX2 * kappa))) {
+    const double cxa = p.RCX1, shxa = p.RHX1, exa = m.exa;
+    const double bxa = m.bxa_load * std::cos(std::atan(p.RBX2 * kappa)) * p.LXAL;  // 4.E54
+    const double as = m.astar + shxa;                                              // 4.E53
+    const double b0 = bxa * shxa, b = bxa * as;
+    const double gxa0 = std::cos(cxa * std::atan(b0 - exa * (b0 - std::atan(b0))));            // 4.E52
+    gxa = (b == b0 ? gxa0 : std::cos(cxa * std::atan(b - exa * (b - std::atan(b))))) / gxa0;  // 4.E51
+  }
+  return {m.scale * (gxa * fx0), m.mux_out, m.kxk_out};  // 4.E50
+}
+/// A call whose inputs `m` does not hold (or off the memoised path): tire/mf61.cpp.
+MfLongitudinal evaluate_longitudinal_refill(const TirFile& tire, const MfInput& in, const MfOptions& o, MfLoadMemo& m);
+}  // namespace mf61_detail
+
 /// evaluate_longitudinal() with the caller's memo of the load terms (the same doubles).
-MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, const MfOptions& options, MfLoadMemo& memo);
+/// Inline: a call with the memo's inputs compares the key and evaluates the slip's part.
+inline MfLongitudinal evaluate_longitudinal(const TirFile& tire, const MfInput& in, const MfOptions& options,
+                                            MfLoadMemo& memo) {
+  if (!mf61_detail::matches(tire, in, options, memo) || !memo.hot)
+    return mf61_detail::evaluate_longitudinal_refill(tire, in, options, memo);
+  return mf61_detail::from_memo(tire.p, memo, in.kappa);
+}
 
 }  // namespace tl::tire

@@ -43,6 +43,10 @@
 // critical_damping() gives c0 = 2 zeta sqrt(k M).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include "tractionlab/tire/magic_formula.hpp"
 
 namespace tl::tire {
@@ -69,7 +73,16 @@ struct TransientState {
 /// The relaxation sigma ds/dt + V* s = v_s over dt (s), exact for v_s (m/s) and V* (m/s)
 /// held over the step (an exponential update; V* dt / sigma < 1e-9: s += v_s dt / sigma).
 /// Both transient slips use it (the car's lateral one with v_s = -v_y, sigma = sigma_y).
-void relax(double& slip, double v_s, double v_ref, double sigma_m, double dt);
+inline void relax(double& slip, double v_s, double v_ref, double sigma, double dt) {
+  // sigma ds/dt = v_s - V* s, solved exactly for v_s, V* constant over dt.
+  const double a = v_ref / sigma;  // 1/s
+  if (a * dt < 1e-9) {
+    slip += v_s * dt / sigma;  // V* -> 0: the patch deflection integrates v_s
+  } else {
+    const double s_eq = v_s / v_ref;  // eq. (6) kinematic slip
+    slip = s_eq + (slip - s_eq) * std::exp(-a * dt);
+  }
+}
 
 /// The force f (N) with the implicit low-speed damping c_low (N s/m) on the slip speed
 /// v_s (m/s) moving the mass m_d (kg) over dt (s), capped by friction (cap, N):
@@ -79,13 +92,34 @@ double damped_force(double f, double v_s, double c_low, double dt, double m_d, d
 /// Advance s_t over dt (s) with the slip velocity v_s = v - r w (m/s) and
 /// reference speed V* = max(|v|, |r w|) (m/s) held constant over the step.
 /// s_adh (1) bounds |s_t| at a standstill (see above); pass adhesion_slip().
-void advance(TransientState& st, const TransientParams& p, double v_s, double v_ref, double dt, double s_adh);
+inline void advance(TransientState& st, const TransientParams& p, double v_s, double v_ref, double dt, double s_adh) {
+  relax(st.slip, v_s, v_ref, p.relaxation_length, dt);
+  st.force_slip = st.slip;
+  st.sliding = false;
+  if (v_ref < p.v_low) {
+    const double lim = s_adh + (1.0 - s_adh) * v_ref / p.v_low;  // adhesion limit of the patch deflection
+    if (std::abs(st.slip) > lim) {
+      // The deflection stops at the bound. Where the kinematic slip lies beyond it on
+      // the same side the patch slides: the force is the sliding friction at v_s / V*.
+      // Else (at rest, or the bound shrinking with V* over a state relaxing back) the
+      // spring holds at the bound.
+      st.slip = std::clamp(st.slip, -lim, lim);
+      const double s_kin = v_ref > 0.0 ? v_s / v_ref : 0.0;
+      st.sliding = s_kin * st.slip > 0.0 && std::abs(s_kin) > lim;
+      st.force_slip = st.sliding ? s_kin : st.slip;
+    }
+  }
+}
 
 /// s_adh = F_peak / C_kappa on a road of friction mu, 1 (at most 1).
 double adhesion_slip(const LongitudinalParams& tire, double fz_n, double mu);
 
 /// Low-speed damping coefficient c_low(V*), N s/m.
-double low_speed_damping(const TransientParams& p, double v_ref);
+inline double low_speed_damping(const TransientParams& p, double v_ref) {
+  const double va = std::abs(v_ref);
+  if (va >= p.v_low) return 0.0;
+  return 0.5 * p.damping * (1.0 + std::cos(std::numbers::pi * va / p.v_low));
+}
 
 /// Force on the wheel at the patch, forward positive, N, from the transient slip;
 /// dt (s) and m_d (kg) set the implicit damping.
