@@ -224,9 +224,8 @@ double exp_memo(double x) {
   return last;
 }
 
-// The terms of longitudinal() that depend on the load, pressure, friction scaling and
-// camber alone (mu_x, C_x, D_x, K_xk, B_x, S_Hx and S_Vx before the low-speed reduction,
-// E_x's load factor, E_xa, B_xa's camber factor).
+// load_terms()'s results: mu_x, C_x, D_x, K_xk, B_x, S_Hx and S_Vx before the low-speed
+// reduction, E_x's load factor, E_xa, B_xa's camber factor.
 struct MfLoadTerms {
   double mux, cx, dx, kxk, bx, shx, svx, ex_load, exa, bxa_load;  // no initialisers: a local is written whole
 };
@@ -608,8 +607,9 @@ MfLongitudinal longitudinal_only(const TirFile& tire, const MfInput& in, const M
   return out;
 }
 
-// Fills the memo for `in` and `o` (the key of mf61_detail::matches()): longitudinal_only()'s terms that do not read
-// kappa (in.vx only through its sign), computed as there.
+// Fills the memo for `in` and `o` (the key of mf61_detail::matches()): the terms of
+// longitudinal_only() that read neither kappa nor V_cx but through its sign, computed as
+// there; from_memo() is the rest of it.
 void fill_memo(const TirFile& tire, const MfInput& in, const MfOptions& o, MfLoadMemo& m) {
   const MfParams& p = tire.p;
   m = MfLoadMemo{};
