@@ -56,6 +56,11 @@ add_executable(tl_io_tests io/io_test.cpp cli/cli_units_test.cpp
 target_include_directories(tl_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tl_io_tests PRIVATE tl_core yaml-cpp GTest::gtest_main tl_warnings)
 gtest_discover_tests(tl_io_tests DISCOVERY_TIMEOUT 60)
+# io::shortest_chars against std::to_chars on random and edge-class doubles (its own
+# executable: `tl_shortest_check N` runs N values a class; docs/benchmarks.md, issue 11).
+add_executable(tl_shortest_check io/shortest_check.cpp)
+target_link_libraries(tl_shortest_check PRIVATE tl_core tl_warnings)
+add_test(NAME io/shortest_check COMMAND tl_shortest_check 300000 11)
 
 # Outputs and the shell: --out names that are shell and gnuplot syntax, a planted
 # symlink, unwritable --out, a full disk, stdout to /dev/full, every exit status.

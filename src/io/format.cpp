@@ -36,9 +36,38 @@ constexpr std::uint64_t kPow10[] = {1ULL,
                                     1000000000000000000ULL,
                                     10000000000000000000ULL};
 
+// 5^f for f <= 27 (5^27 < 2^63).
+constexpr std::uint64_t kPow5[] = {1ULL,
+                                   5ULL,
+                                   25ULL,
+                                   125ULL,
+                                   625ULL,
+                                   3125ULL,
+                                   15625ULL,
+                                   78125ULL,
+                                   390625ULL,
+                                   1953125ULL,
+                                   9765625ULL,
+                                   48828125ULL,
+                                   244140625ULL,
+                                   1220703125ULL,
+                                   6103515625ULL,
+                                   30517578125ULL,
+                                   152587890625ULL,
+                                   762939453125ULL,
+                                   3814697265625ULL,
+                                   19073486328125ULL,
+                                   95367431640625ULL,
+                                   476837158203125ULL,
+                                   2384185791015625ULL,
+                                   11920928955078125ULL,
+                                   59604644775390625ULL,
+                                   298023223876953125ULL,
+                                   1490116119384765625ULL,
+                                   7450580596923828125ULL};
 
 // The number of decimal digits of n > 0.
-int decimal_digits(std::uint64_t n) {
+inline int decimal_digits(std::uint64_t n) {
   const int bits = 64 - __builtin_clzll(n);
   const int d = (bits * 1233) >> 12;  // floor(log10(2^bits)): n has d or d + 1 digits
   return d + (n >= kPow10[d] ? 1 : 0);
@@ -49,11 +78,12 @@ constexpr char kDigitPairs[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
+// The 8 ASCII digits of n < 10^8, zero-padded, most significant first, as the bytes of
+// a word in memory order (stored with one 8-byte copy).
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-// The 8 ASCII digits of n < 10^8, zero-padded, in memory order of a little-endian word
-// (P. Khuong's and D. Lemire's SWAR conversion: both halves of 4 digits at once; checked
+// P. Khuong's and D. Lemire's SWAR conversion: both halves of 4 digits at once (checked
 // against printf("%08u") for every n < 10^8 when it was written).
-std::uint64_t digits8(std::uint32_t n) {
+inline std::uint64_t digits8(std::uint32_t n) {
   const std::uint64_t merged = (n / 10000) | (std::uint64_t(n % 10000) << 32);
   const std::uint64_t top = ((merged * 10486ULL) >> 20) & ((0x7FULL << 32) | 0x7FULL);  // / 100
   const std::uint64_t bot = merged - 100ULL * top;
@@ -63,37 +93,29 @@ std::uint64_t digits8(std::uint32_t n) {
   tens += (hundreds - 10ULL * tens) << 8;
   return tens + 0x3030303030303030ULL;
 }
-
-// The n decimal digits of d < 10^24 (n = decimal_digits(d); more: zero-padded) to [p, p + n), n <= 24.
-void write_digits(char* p, std::uint64_t d, int n) {
-  char buf[24];
-  std::uint64_t w = digits8(static_cast<std::uint32_t>(d % 100000000));
-  std::memcpy(buf + 16, &w, 8);
-  if (n > 8) {
-    const std::uint64_t rest = d / 100000000;
-    w = digits8(static_cast<std::uint32_t>(rest % 100000000));
-    std::memcpy(buf + 8, &w, 8);
-    if (n > 16) {
-      w = digits8(static_cast<std::uint32_t>(rest / 100000000));
-      std::memcpy(buf, &w, 8);
-    }
-  }
-  std::memcpy(p, buf + 24 - n, static_cast<std::size_t>(n));
-}
 #else
-// The n >= 1 last decimal digits of d (n = decimal_digits(d): all of them; more:
-// zero-padded), right to left into [p, p + n).
-void write_digits(char* p, std::uint64_t d, int n) {
-  char* e = p + n;
-  while (n >= 2) {
-    e -= 2;
-    n -= 2;
-    std::memcpy(e, kDigitPairs + 2 * (d % 100), 2);
-    d /= 100;
+inline std::uint64_t digits8(std::uint32_t n) {
+  char b[8];
+  for (int i = 7; i >= 0; --i) {
+    b[i] = static_cast<char>('0' + n % 10);
+    n /= 10;
   }
-  if (n) *--e = static_cast<char>('0' + d % 10);
+  std::uint64_t w;
+  std::memcpy(&w, b, 8);
+  return w;
 }
 #endif
+
+// The 17 digits of d < 10^17 (zero-padded on the left) to [p, p + 17), with fixed-size stores.
+inline void write17(char* p, std::uint64_t d) {
+  const std::uint64_t c0 = d / 10000000000000000ULL;
+  const std::uint64_t r = d - c0 * 10000000000000000ULL;
+  const std::uint64_t h = r / 100000000, l = r - h * 100000000;
+  const std::uint64_t wh = digits8(static_cast<std::uint32_t>(h)), wl = digits8(static_cast<std::uint32_t>(l));
+  p[0] = static_cast<char>('0' + c0);
+  std::memcpy(p + 1, &wh, 8);
+  std::memcpy(p + 9, &wl, 8);
+}
 
 }  // namespace
 
@@ -103,34 +125,40 @@ char* shortest_chars(char* first, double v) {
   // (2m -+ 1) / 2^(s+1) (inclusive for even m: round-half-even reads them back to v);
   // of those the one nearest v, ties to even (Ryu's choice, which libstdc++'s to_chars
   // uses). For m not a power of two the interval is symmetric, so the nearest N is in
-  // it whenever any N is. Exact in 128 bits for 2m + 1 < 2^54 and f <= 21
-  // (2^54 10^21 < 2^127).
+  // it whenever any N is.
+  //
+  // Exact integer arithmetic in 64.64 fixed point: V = v 10^f 2^64 and the half width
+  // H = 10^f 2^(63-s), both integers, as m 5^f 2^(f+64-s) and 5^f 2^(f+63-s): for the
+  // binary exponents taken here (2^-34 <= |v| < 2^52) f = 16 - k_est lies in [1, 27]
+  // and f + 64 - s in [5, 64], so 5^f < 2^63, m 5^f < 2^116 and V < 2 10^17 2^64 < 2^122
+  // (v 10^f < 2 10^17). The integer part of V +- H is the high word.
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
   const std::uint64_t frac = bits & ((1ULL << 52) - 1);
   const int bexp = static_cast<int>((bits >> 52) & 0x7ff);
   // Zero, subnormals, infinities and NaN, powers of two (asymmetric interval), |v| >= 2^52
-  // (integers without a fraction bit): std::to_chars.
-  if (bexp == 0 || bexp == 0x7ff || frac == 0 || bexp >= 1023 + 52) return std::to_chars(first, first + 24, v).ptr;
+  // (integers without a fraction bit), |v| < 2^-34: std::to_chars.
+  if (static_cast<unsigned>(bexp - (1023 - 34)) > 34U + 51U || frac == 0) return std::to_chars(first, first + 24, v).ptr;
   const std::uint64_t m = frac | (1ULL << 52);
-  const int s = 1075 - bexp;  // v = m 2^-s, s >= 1
-  if (s > 120) return std::to_chars(first, first + 24, v).ptr;
-  const bool inclusive = (m & 1) == 0;
+  const int be = bexp - 1023;  // 2^be <= |v| < 2^(be+1), -34 <= be <= 51
   // Decimal exponent: 10^k <= |v| < 10^(k+1) for k = k_est or k_est + 1, so f = 16 - k_est
   // decimal places give 17 or 18 significant digits, always enough to round-trip.
-  const int k_est = ((bexp - 1023) * 78913) >> 18;  // floor(e log10(2)) for |e| < 1650
-  const int f = std::clamp(16 - k_est, 0, 21);
-  // At f places the candidates are the integers in [lo, hi] = (2 m 10^f -+ 10^f) / 2^(s+1).
-  const u128 pf = f <= 19 ? u128(kPow10[f]) : u128(kPow10[19]) * kPow10[f - 19];
-  const u128 a = f <= 19 ? u128(m) * kPow10[f] : u128(m) * pf;  // v 10^f = a / 2^s
-  const u128 lo_num = (a << 1) - pf, hi_num = (a << 1) + pf;
-  const u128 mask = (u128(1) << (s + 1)) - 1;
-  u128 lo_q = lo_num >> (s + 1), hi_q = hi_num >> (s + 1);
-  if ((lo_num & mask) != 0 || !inclusive) ++lo_q;                  // ceil, or strictly above
-  if ((hi_num & mask) == 0 && !inclusive) --hi_q;                   // strictly below
-  if (lo_q > hi_q || hi_q >= u128(kPow10[19])) return std::to_chars(first, first + 24, v).ptr;  // (f clamped: |v| < 1e-5)
-  std::uint64_t nlo = static_cast<std::uint64_t>(lo_q), nhi = static_cast<std::uint64_t>(hi_q);
-  // Drop decimal places while a candidate is left: [ceil(lo / 10^j), floor(hi / 10^j)].
+  const int k_est = (be * 78913) >> 18;  // floor(be log10(2)) for |be| < 1650
+  const int f = 16 - k_est;
+  const int sh = f + 12 + be;  // f + 64 - s with s = 52 - be
+  const std::uint64_t p5 = kPow5[f];
+  const u128 V = (u128(m) * p5) << sh;
+  const u128 H = u128(p5) << (sh - 1);
+  const u128 lo = V - H, hi = V + H;
+  // The candidates at f places: [nlo, nhi] = [floor(lo) + 1, floor(hi)]. No end is an
+  // integer, so whether the ends belong (even m) does not matter: (2m -+ 1) 10^f / 2^(s+1)
+  // has an odd 2m -+ 1 and 10^f only f < s + 1 factors of 2 (53 - be > 16 - k_est for
+  // be <= 51).
+  std::uint64_t nlo = static_cast<std::uint64_t>(lo >> 64) + 1, nhi = static_cast<std::uint64_t>(hi >> 64);
+  if (nlo > nhi) return std::to_chars(first, first + 24, v).ptr;  // not reached (17 digits always do)
+  // Drop decimal places while a candidate is left: [ceil(lo / 10^j), floor(hi / 10^j)]
+  // (nested ceilings and floors of divisions by 10 compose, so one place at a time is
+  // the same as j at once).
   int j = 0;
   while (nhi / 10 >= (nlo + 9) / 10) {
     nhi /= 10;
@@ -141,81 +169,68 @@ char* shortest_chars(char* first, double v) {
   if (nlo == nhi) {
     d = nlo;  // the only candidate
   } else {
-    // The nearest to v of several, ties to even: v 10^(f-j) = (q0 + rem / 2^s) / 10^j.
-    const std::uint64_t q0 = static_cast<std::uint64_t>(a >> s);
-    const u128 rem = a & ((u128(1) << s) - 1);
-    const u128 half = u128(1) << (s - 1);
+    // The nearest to v of several, ties to even: v 10^(f-j) = (q0 + fr / 2^64) / 10^j.
+    const std::uint64_t q0 = static_cast<std::uint64_t>(V >> 64), fr = static_cast<std::uint64_t>(V);
     bool up, tie;
     if (j == 0) {
       d = q0;
-      up = rem > half;
-      tie = rem == half;
+      up = fr > (1ULL << 63);
+      tie = fr == (1ULL << 63);
     } else {
       const std::uint64_t p10 = kPow10[j], h = p10 / 2;
       d = q0 / p10;
-      const std::uint64_t r = q0 % p10;
-      up = r > h || (r == h && rem != 0);
-      tie = r == h && rem == 0;
+      const std::uint64_t r = q0 - d * p10;
+      up = r > h || (r == h && fr != 0);
+      tie = r == h && fr == 0;
     }
     if (up || (tie && (d & 1))) ++d;
   }
-  int e = j - f;
-  while (d % 10 == 0 && d != 0) {
-    d /= 10;
-    ++e;
-  }
-  if (d == 0) return std::to_chars(first, first + 24, v).ptr;  // not reached for normal v
+  // d lies in [nlo, nhi], which holds no multiple of 10 (else j would be larger): its
+  // last digit is not 0, so d's n digits are the significant ones.
   const int n = decimal_digits(d);
-  const int x = e + n - 1;  // scientific exponent
-  const int ax = x < 0 ? -x : x;
-  const int sci_len = n + (n > 1 ? 1 : 0) + 2 + (ax < 100 ? 2 : 3);
-  const int fix_len = e >= 0 ? n + e : (n > -e ? n + 1 : 2 - e);
+  if (n > 17) return std::to_chars(first, first + 24, v).ptr;  // not reached (17 digits always do)
+  const int e = j - f;      // v = d 10^e
+  const int x = e + n - 1;  // scientific exponent, -11 <= x <= 15
   char* p = first;
-  if (bits >> 63) *p++ = '-';
-  if (fix_len <= sci_len) {
-    if (e >= 0) {
-      // An integer below 2^52: the value itself (to_chars prints such integers exactly).
-      write_digits(p, d, n);
-      p += n;
-      for (int i = 0; i < e; ++i) *p++ = '0';
-    } else if (n > -e) {
-      const int ip = n + e;  // digits before the point
-      write_digits(p + 1, d, n);
-      for (int i = 0; i < ip; ++i) p[i] = p[i + 1];
-      p[ip] = '.';
-      p += n + 1;
-    } else {
-      *p++ = '0';
-      *p++ = '.';
-      for (int i = 0; i < -e - n; ++i) *p++ = '0';
-      write_digits(p, d, n);
-      p += n;
+  *p = '-';
+  p += bits >> 63;
+  // The n digits then zeros: the 17 digits of d 10^(17-n).
+  const std::uint64_t d17 = d * kPow10[17 - n];
+  // to_chars takes the fixed form where it is not longer than the scientific one, which
+  // here (a two-digit exponent) is n + (n > 1) + 4 characters long.
+  if (x >= 0) {
+    if (e <= 4 + (n > 1 ? 1 : 0)) {
+      if (e >= 0) {
+        // An integer below 2^52, x + 1 <= 16 digits: d's, then the padding zeros.
+        write17(p, d17);
+        return p + x + 1;
+      }
+      // x + 1 digits, the point, -e digits: the tail moved up by one (16 bytes; n - x - 1 <= 16).
+      write17(p, d17);
+      char tail[16];
+      std::memcpy(tail, p + x + 1, 16);
+      p[x + 1] = '.';
+      std::memcpy(p + x + 2, tail, 16);
+      return p + n + 1;
     }
-  } else {
-    write_digits(p + 1, d, n);
-    p[0] = p[1];
-    if (n > 1) {
-      p[1] = '.';
-      p += n + 1;
-    } else {
-      p += 1;
-    }
-    *p++ = 'e';
-    *p++ = x < 0 ? '-' : '+';
-    if (ax < 100) {
-      std::memcpy(p, kDigitPairs + 2 * ax, 2);
-      p += 2;
-    } else {
-      *p++ = static_cast<char>('0' + ax / 100);
-      std::memcpy(p, kDigitPairs + 2 * (ax % 100), 2);
-      p += 2;
-    }
+  } else if (x >= (n > 1 ? -4 : -3)) {
+    // 0. then -x - 1 <= 3 zeros, then the n digits.
+    std::memcpy(p, "0.000000", 8);
+    write17(p + 1 - x, d17);
+    return p + 1 - x + n;
   }
-  return p;
+  write17(p + 1, d17);
+  p[0] = p[1];
+  p[1] = '.';
+  p += n > 1 ? n + 1 : 1;
+  const int ax = x < 0 ? -x : x;
+  char ex[4] = {'e', x < 0 ? '-' : '+', kDigitPairs[2 * ax], kDigitPairs[2 * ax + 1]};
+  std::memcpy(p, ex, 4);
+  return p + 4;
 }
 
 std::string shortest(double v) {
-  char buf[32];
+  char buf[kShortestRoom];
   return std::string(buf, shortest_chars(buf, v));
 }
 

@@ -1,7 +1,7 @@
 // The time-series writer: rows of doubles, each written in the shortest form that
 // reads back to the same double (std::to_chars), comma separated, one row a line.
 //
-// Formatting is most of a row's cost (~400 instructions a new value with io::shortest_chars,
+// Formatting is most of a row's cost (~150 instructions a new value with io::shortest_chars,
 // ~550 with std::to_chars; a row of the quarter car's 19 columns, about 12 of them new,
 // costs about 1.5 physics ticks of the quarter car). The simulation fills rows of
 // a chunk with plain stores; a full chunk is formatted in one pass and written to
@@ -45,11 +45,11 @@ class CsvRowWriter {
   std::size_t rows_per_chunk_;
   std::vector<double> chunk_;
   std::size_t filled_ = 0;
-  std::unique_ptr<char[]> text_;  // a chunk's text: 32 bytes a value (not zero-filled)
-  struct Cached {  // a column's last value and its text
+  std::unique_ptr<char[]> text_;  // a chunk's text: 25 bytes a value (not zero-filled)
+  struct Cached {  // a column's last value and its text (text: io::kShortestRoom bytes of room)
     std::uint64_t bits = 0;
     unsigned char len = 0;
-    char text[31];
+    char text[47];
   };
   std::vector<Cached> cache_;
 };
