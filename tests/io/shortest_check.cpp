@@ -72,6 +72,19 @@ int main(int argc, char** argv) {
   const long n = argc > 1 ? std::atol(argv[1]) : 2000000;
   std::mt19937_64 rng(argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 11);
   long classes[8] = {};
+  // 0. The digit writer on every 8-digit group in both halves (against printf).
+  {
+    long bad = 0;
+    const long step = n >= 2000000 ? 1 : 997;  // every group on a big run, every 997th on a small one
+    for (long g = 0; g < 100000000; g += step) {
+      const auto h = static_cast<std::uint64_t>(g), l = static_cast<std::uint64_t>(99999999 - g);
+      char out[16], ref[24];
+      tl::io::detail::digits16_for_test(out, h, l);
+      std::snprintf(ref, sizeof ref, "%08" PRIu64 "%08" PRIu64, h, l);
+      if (std::memcmp(out, ref, 16) != 0 && ++bad <= 5) std::printf("digits16(%s) wrote %.16s\n", ref, out);
+    }
+    if (bad) ++differ;
+  }
   // 1. Any bit pattern (mostly huge or tiny exponents: the to_chars fallback).
   for (long i = 0; i < n; ++i) check(from_bits(rng()));
   classes[0] = checked;

@@ -1,6 +1,7 @@
 // Numbers and strings as the output files print them.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -21,6 +22,12 @@ inline constexpr int kShortestRoom = 40;
 /// every other value (zero, subnormals, infinities, NaN, powers of two, |v| < 2^-34 or
 /// |v| >= 2^52) goes to std::to_chars.
 char* shortest_chars(char* first, double v);
+
+namespace detail {
+/// shortest_chars' digit writer, for tests/io/shortest_check.cpp: the 16 digits of
+/// h8 10^8 + l8 (h8, l8 < 10^8, zero-padded) to [p, p + 16).
+void digits16_for_test(char* p, std::uint64_t h8, std::uint64_t l8);
+}  // namespace detail
 
 /// A metric value for JSON: null for empty or non-finite, else shortest().
 std::string json_number(const std::optional<double>& v);
