@@ -27,7 +27,7 @@ CsvRowWriter::CsvRowWriter(std::ostream& out, std::size_t columns)
 void CsvRowWriter::flush() {
   // Many columns hold their value for many rows (the reference slip, the road's
   // friction, a held command, a phase flag): a value bitwise equal to the column's
-  // last one reuses its text instead of being formatted again (~150 instructions).
+  // last one reuses its text instead of being formatted again (~170 instructions).
   // Each number takes at most 24 characters (to_chars' longest double) and a
   // separator: the buffer (kValueBytes a value, and a text's size at the end) has room
   // for that, so the loop writes without checks, and copies 24 bytes of a text whatever

@@ -78,14 +78,15 @@ TEST(CsvRowWriter, DestructorWritesWhatWasCommitted) {
 namespace tl {
 namespace {
 
-// io::shortest_chars is std::to_chars' text by another route (an exact 128-bit search
-// for the common doubles): compare them on values of every kind. (A 120 million value
-// run of the same comparison found no difference when it was written.)
+// io::shortest_chars is std::to_chars' text by another route (an exact 64.64 fixed-point
+// search for the common doubles): compare them on values of every kind. (The wider
+// comparison is tests/io/shortest_check.cpp, CTest io/shortest_check; its 575 million
+// value run found no difference: docs/benchmarks.md.)
 TEST(ShortestChars, WritesWhatToCharsWrites) {
   std::mt19937_64 rng(11);
   long checked = 0, differ = 0;
   auto check = [&](double v) {
-    char a[32], b[32];
+    char a[32], b[io::kShortestRoom];
     const char* ea = std::to_chars(a, a + sizeof a, v).ptr;
     const char* eb = io::shortest_chars(b, v);
     ++checked;

@@ -10,15 +10,15 @@ namespace tl::io {
 /// The shortest text that reads back to the same double (std::to_chars).
 std::string shortest(double v);
 
-/// The room shortest_chars needs at `first`: it writes with fixed-size stores, up to 34
-/// bytes past `first` (bytes beyond the returned end are scratch, not part of the text).
+/// The room shortest_chars needs at `first`: it writes (and reads back) with fixed-size
+/// copies, within the 34 bytes from `first`; bytes past the returned end are scratch.
 inline constexpr int kShortestRoom = 40;
 
 /// The same characters as std::to_chars(first, last, v) (the shortest round-trip form,
 /// fixed or scientific, whichever is shorter, fixed on a tie; at most 24 characters),
 /// written to `first`, which must have room for kShortestRoom bytes; returns the end.
 /// Most doubles of a time series (normal, 2^-34 <= |v| < 2^52, not a power of two) take
-/// an exact 64.64 fixed-point integer path of about a quarter of to_chars' instructions;
+/// an exact 64.64 fixed-point integer path of about a third of to_chars' instructions;
 /// every other value (zero, subnormals, infinities, NaN, powers of two, |v| < 2^-34 or
 /// |v| >= 2^52) goes to std::to_chars.
 char* shortest_chars(char* first, double v);

@@ -1,9 +1,9 @@
 // The time-series writer: rows of doubles, each written in the shortest form that
 // reads back to the same double (std::to_chars), comma separated, one row a line.
 //
-// Formatting is most of a row's cost (~150 instructions a new value with io::shortest_chars,
-// ~550 with std::to_chars; a row of the quarter car's 19 columns, about 12 of them new,
-// costs about 1.5 physics ticks of the quarter car). The simulation fills rows of
+// Formatting is most of a row's cost (~170 instructions a new value with io::shortest_chars,
+// ~550 with std::to_chars, ~20 a value for the loop and its copies; a row of the quarter
+// car's 19 columns, about 12 of them new, costs about one physics tick of the quarter car). The simulation fills rows of
 // a chunk with plain stores; a full chunk is formatted in one pass and written to
 // the stream with one call. A value bitwise equal to its column's last one reuses
 // that text. (A writer thread was tried and measured: on this 2-core machine it
