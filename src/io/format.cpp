@@ -194,20 +194,11 @@ char* shortest_chars(char* first, double v) {
   }
   std::uint64_t d;
   if (nlo == nhi) {
-    d = nlo;  // the only candidate
+    d = nlo;  // the only candidate (always so for j >= 1: the interval is 10^-j of 1..10 units wide)
   } else {
-    // The nearest to v of several, ties to even: v 10^(f-j) = (q0 + fr / 2^64) / 10^j.
+    // j = 0: the nearest to v of several, ties to even: v 10^f = q0 + fr / 2^64.
     const std::uint64_t q0 = static_cast<std::uint64_t>(V >> 64), fr = static_cast<std::uint64_t>(V);
-    if (j == 0) {
-      d = q0 + (fr > (1ULL << 63) || (fr == (1ULL << 63) && (q0 & 1)) ? 1 : 0);
-    } else {
-      const std::uint64_t p10 = kPow10[j], h = p10 / 2;
-      d = q0 / p10;
-      const std::uint64_t r = q0 - d * p10;
-      const bool up = r > h || (r == h && fr != 0);
-      const bool tie = r == h && fr == 0;
-      if (up || (tie && (d & 1))) ++d;
-    }
+    d = q0 + (fr > (1ULL << 63) || (fr == (1ULL << 63) && (q0 & 1)) ? 1 : 0);
   }
   // d lies in [nlo, nhi], which holds no multiple of 10 (else j would be larger): its
   // last digit is not 0, so d's n digits are the significant ones.
