@@ -66,10 +66,10 @@ double tire_load(const QuarterCarParams& p, double deflection, double rate) {
 // the hub along the road normal (so the wheel's moment -r F_x comes from the
 // geometry), F_z along the normal, -F_rr (the paper's form) plus other_fx (N, +x)
 // at the hub, and the axle torque: drive, viscous friction, the rolling-resistance
-// moment and the brake.
+// moment and the brake. `arm`: the patch from the hub, -normal r (m).
 void apply_to_wheel(btRigidBody& wheel, const QuarterCarParams& p, const ContactForces& f, const btVector3& normal,
-                    double fz, double other_fx, double drive, double omega) {
-  wheel.applyForce(btVector3(f.fx, 0, 0), -normal * p.radius);
+                    const btVector3& arm, double fz, double other_fx, double drive, double omega) {
+  wheel.applyForce(btVector3(f.fx, 0, 0), arm);
   wheel.applyCentralForce(normal * fz + btVector3(-f.f_rr_vehicle + other_fx, 0, 0));
   wheel.applyTorque(btVector3(0, drive - p.viscous * omega - p.radius * f.f_rr + f.brake, 0));
 }
@@ -145,6 +145,7 @@ class BulletQuarterCar final : public Plant {
   double hub_offset_ = 0.3;  // chassis centre of mass above the hub, m (the pose only)
   double omega_n_ = 0.0;     // sqrt(kz / M), rad/s: the tire's vertical spring under M
   btStaticPlaneShape road_shape_{btVector3(0, 0, 1), 0};
+  btVector3 patch_arm_;  // the patch from the hub, -normal r (m): the road plane is fixed
   btCylinderShape wheel_shape_{btVector3(0.3, 0.1, 0.3)};
   std::unique_ptr<btRigidBody> wheel_;
 };
@@ -172,6 +173,7 @@ BulletQuarterCar::BulletQuarterCar(const Scenario& sc) : p_(quarter_car_params(s
   wheel_->setAngularVelocity(btVector3(0, sc.initial_speed / r, 0));
 
   omega_n_ = std::sqrt(p_.kz / p_.mass);
+  patch_arm_ = -road_shape_.getPlaneNormal() * r;
   s_.v = sc.initial_speed;
   s_.wheels[0].fz = fz0;
   s_.wheels[0].mu = road_.mu(0.0, 0.0);
@@ -210,7 +212,7 @@ void BulletQuarterCar::read_state() {
   const ContactForces f = force_element(p_, ts_, hub_vel.x(), omega, fz, mu, act.brake_torque, act.drive_torque, dt);
 
   // 4. Apply; the drag too (the body carries the chassis).
-  apply_to_wheel(*wheel_, p_, f, normal, fz, -f.f_air, act.drive_torque, omega);
+  apply_to_wheel(*wheel_, p_, f, normal, patch_arm_, fz, -f.f_air, act.drive_torque, omega);
 
   // 5. Integrate: forces to velocities, velocities to the position: the origin step of
   // predictIntegratedTransform (btTransformUtil::integrateTransform, the same doubles).
@@ -368,7 +370,7 @@ void BulletHingeQuarterCar::step(std::span<const WheelActuation> acts, double /*
   const ContactForces f = force_element(p_, ts_, hub_vel.x(), omega, fz, mu, act.brake_torque, act.drive_torque, dt);
 
   // 4. Apply; the drag on the chassis, the reactions of drive and brake too.
-  apply_to_wheel(*wheel_, p_, f, normal, fz, 0.0, act.drive_torque, omega);
+  apply_to_wheel(*wheel_, p_, f, normal, -normal * p_.radius, fz, 0.0, act.drive_torque, omega);
   chassis_->applyTorque(btVector3(0, -(act.drive_torque + f.brake), 0));  // reactions (no chassis pitch here)
   chassis_->applyCentralForce(btVector3(-f.f_air, 0, 0));
 

@@ -13,6 +13,13 @@ namespace {
 
 long steps_per(double period, double dt) { return std::max(1L, std::lround(period / dt)); }
 
+// Whether every argument is finite, with one test: x - x is +0 for every finite double
+// and NaN for an infinity or a NaN, and a sum with a NaN in it is NaN.
+template <class... T>
+bool all_finite(T... x) {
+  return ((x - x) + ...) == 0.0;
+}
+
 const char* const kWheelColumns[] = {"omega", "speed", "slip", "slip_ref", "torque", "brake_demand", "fx", "fz",
                                      "mu", "mu_est", "brake_torque", "drive_torque", "control", "active",
                                      "transient_slip"};
@@ -244,7 +251,7 @@ void Simulation::step() {
   }
   for (std::size_t i = 0; i < n; ++i) {
     const ctrl::WheelCommand& c = cmd_[i];
-    if (!std::isfinite(c.brake_torque) || !std::isfinite(c.drive_torque) || !std::isfinite(c.control) || !std::isfinite(c.mu_est)) {
+    if (!all_finite(c.brake_torque, c.drive_torque, c.control, c.mu_est)) {
       const char* what = !std::isfinite(c.brake_torque) ? "brake torque" : !std::isfinite(c.drive_torque) ? "drive torque"
                          : !std::isfinite(c.control)    ? "control signal" : "mu estimate";
       fail_non_finite("the controller's " + std::string(what) + " of wheel " + std::to_string(i) + " became non-finite at t = " +
@@ -281,8 +288,8 @@ void Simulation::step() {
   ++step_;
 
   const PlantState& ns = plant_->state();
-  bool finite = std::isfinite(ns.x) && std::isfinite(ns.y) && std::isfinite(ns.v) && std::isfinite(ns.yaw);
-  for (const WheelState& w : ns.wheels) finite = finite && std::isfinite(w.omega) && std::isfinite(w.fx) && std::isfinite(w.fz);
+  bool finite = all_finite(ns.x, ns.y, ns.v, ns.yaw);
+  for (const WheelState& w : ns.wheels) finite = finite && all_finite(w.omega, w.fx, w.fz);
   if (!finite) {
     fail_non_finite("the state became non-finite at t = " + std::to_string(ns.t) + " s (position, speed, wheel spin or tire force)");
     return;
