@@ -38,6 +38,22 @@ AdaptiveSmc::AdaptiveSmc(const AdaptiveSmcParams& p) : p_(p) {
   beta_ = std::max(f, 1.0 / f);
   beta3_ = std::pow(beta_, 3);
   beta4_ = std::pow(beta_, 4);
+  // Per-run constants of the tick (each the same double as the expression it replaces).
+  beta2_ = beta_ * beta_;
+  beta1m_ = beta_ - 1.0;
+  beta2m_ = beta2_ - 1.0;
+  beta3m_ = beta3_ - 1.0;
+  beta4m_ = beta4_ - 1.0;
+  beta2_mu_max_ = beta2_ * p.mu_max;
+  torque_scale_ = 1.0 + p.model_error;
+  fz_hat_ = hat_.mass * hat_.gravity;
+  r2_over_i_ = hat_.wheel_radius * hat_.wheel_radius / hat_.wheel_inertia;
+  r_over_i_ = hat_.wheel_radius / hat_.wheel_inertia;
+  fw_over_i_ = hat_.viscous_friction / hat_.wheel_inertia;
+  neg_c1_g_ = -hat_.c1 * hat_.gravity;
+  window_from_ = p.active_from ? *p.active_from : -std::numeric_limits<double>::infinity();
+  window_until_ = p.active_until ? *p.active_until : std::numeric_limits<double>::infinity();
+  need_bounds_ = !p.K || p.lambda_d;
   reset();
 }
 
@@ -46,7 +62,11 @@ void AdaptiveSmc::reset() {
   st_.mu_hat = p_.mu_init ? *p_.mu_init : std::sqrt(p_.mu_min * p_.mu_max);  // eq. (22)
 }
 
-SmcTerms AdaptiveSmc::terms(const WheelMeasurement& m, Phase phase, double s_d) const {
+// The terms of eq. (18); kBounds: also Pi, Phi and K20 (update() skips them where it reads
+// none of them: K fixed and no lambda_d). The arithmetic is written term by term in the order
+// of the sums (pi_hat and Pi add the five terms of eq. (15) / (17) one after the other).
+template <bool kBounds>
+SmcTerms AdaptiveSmc::compute_terms(const WheelMeasurement& m, Phase phase, double s_d) const {
   // Everything below is written in the measured signals v and r w: the wheel
   // rate appears only as r w, so the (wrong) r_hat does not enter the slip.
   const WheelModel& h = hat_;
@@ -55,7 +75,7 @@ SmcTerms AdaptiveSmc::terms(const WheelMeasurement& m, Phase phase, double s_d) 
   const double vstar = std::max(v, vw);
   const double g = h.gravity;
   const double eta = h.c1 + h.c2 * v * v;  // eq. (5)
-  const double fz = h.mass * g;            // F_z_hat = M_hat g
+  const double fz = fz_hat_;               // F_z_hat = M_hat g
   const double s = vstar > 0.0 ? (v - vw) / vstar : 0.0;  // eq. (6), measured
   // F_x0 per unit friction, forward positive (eq. 10 with the sign of -s).
   // With regressor_slip_min (braking only) the tire is read at max(s, regressor_slip_min).
@@ -64,57 +84,58 @@ SmcTerms AdaptiveSmc::terms(const WheelMeasurement& m, Phase phase, double s_d) 
   const double s_ref = !p_.regressor_floor_at_reference ? s : phase == Phase::Braking ? std::max(s, s_d) : std::min(s, s_d);
   const double s_tire = phase == Phase::Braking && p_.regressor_slip_min ? std::max(s_ref, *p_.regressor_slip_min) : s_ref;
   const double fx0 = -tire::nominal_force(h.tire, s_tire, fz) / h.tire.mu0;
-  const double r2_over_i = h.wheel_radius * h.wheel_radius / h.wheel_inertia;
-  const double r_over_i = h.wheel_radius / h.wheel_inertia;
-  const double torque_hat = (m.drive_demand - m.brake_demand) * (1.0 + p_.model_error);  // T_b_hat, signed
+  const double r2_over_i = r2_over_i_;
+  const double r_over_i = r_over_i_;
+  const double torque_hat = (m.drive_demand - m.brake_demand) * torque_scale_;  // T_b_hat, signed
 
   SmcTerms t;
   t.x = (v - vw) - s_d * vstar;  // eq. (12)
   // Each term of pi and phi is a monomial c * prod p_i^k_i of the uncertain
   // parameters; in the box its ratio to the estimate lies in [1/B, B] with
   // B = beta^(sum |k_i|), so |term - term_hat| <= |term_hat| (B - 1).
-  const double b = beta_;
-  double pi_terms[5][2];  // {value, B}
+  double p0, p1, p2, p3, p4;  // the five terms; B = beta^2, beta, beta, beta^4, beta^2
   double phi_known = 0.0, phi_uncertain = 0.0;
-  int n = 0;
+  double pi0 = 0.0, Pi0 = 0.0;  // what the sums start from
   if (phase == Phase::Braking) {
     // eq. (15) with F_z = M g, so (1 - s_d)/M eta F_z = (1 - s_d) eta g.
-    pi_terms[n][0] = (h.viscous_friction / h.wheel_inertia) * vw; pi_terms[n++][1] = b * b;
-    pi_terms[n][0] = -(1.0 - s_d) * h.c1 * g;                     pi_terms[n++][1] = b;
-    pi_terms[n][0] = -(1.0 - s_d) * h.c2 * v * v * g;             pi_terms[n++][1] = b;
-    pi_terms[n][0] = r2_over_i * eta * fz;                        pi_terms[n++][1] = beta4_;
-    pi_terms[n][0] = -(1.0 - s_d) / h.mass * h.air_drag * v * v;  pi_terms[n++][1] = b * b;
-    t.pi_hat = -r_over_i * torque_hat;
-    t.Pi = std::abs(t.pi_hat) * (beta3_ - 1.0);
+    p0 = fw_over_i_ * vw;
+    p1 = -(1.0 - s_d) * h.c1 * g;
+    p2 = -(1.0 - s_d) * h.c2 * v * v * g;
+    p3 = r2_over_i * eta * fz;
+    p4 = -(1.0 - s_d) / h.mass * h.air_drag * v * v;
+    pi0 = -r_over_i * torque_hat;
+    if constexpr (kBounds) Pi0 = std::abs(pi0) * beta3m_;
     phi_known = (1.0 - s_d) / h.mass * fx0;
     phi_uncertain = r2_over_i * fx0;
     t.b_hat = r_over_i;
   } else {
     // eq. (17), the consistent (1 + s_d) form (docs/controller.md, section 5).
     const double k = 1.0 + s_d;
-    pi_terms[n][0] = k * (h.viscous_friction / h.wheel_inertia) * vw; pi_terms[n++][1] = b * b;
-    pi_terms[n][0] = -h.c1 * g;                                      pi_terms[n++][1] = b;
-    pi_terms[n][0] = -h.c2 * v * v * g;                              pi_terms[n++][1] = b;
-    pi_terms[n][0] = k * r2_over_i * eta * fz;                       pi_terms[n++][1] = beta4_;
-    pi_terms[n][0] = -h.air_drag * v * v / h.mass;                   pi_terms[n++][1] = b * b;
-    t.pi_hat = 0.0;
-    t.Pi = 0.0;
+    p0 = k * fw_over_i_ * vw;
+    p1 = neg_c1_g_;
+    p2 = -h.c2 * v * v * g;
+    p3 = k * r2_over_i * eta * fz;
+    p4 = -h.air_drag * v * v / h.mass;
     phi_known = fx0 / h.mass;
     phi_uncertain = k * r2_over_i * fx0;
     t.b_hat = k * r_over_i;
   }
-  for (int i = 0; i < n; ++i) {
-    t.pi_hat += pi_terms[i][0];
-    t.Pi += std::abs(pi_terms[i][0]) * (pi_terms[i][1] - 1.0);
-  }
+  t.pi_hat = pi0 + p0 + p1 + p2 + p3 + p4;
   // phi = (1 - s_d) g f(s) + (r^2 M / I) g f(s): the first part carries no
   // uncertain parameter once F_z = M g is written out.
   t.phi_hat = phi_known + phi_uncertain;
-  t.Phi = std::abs(phi_uncertain) * (beta4_ - 1.0);
-  t.beta_b = b * b;  // b = r/I (times a known factor)
-  t.K20 = t.beta_b * t.Pi + (t.beta_b - 1.0) * std::abs(st_.mu_hat * t.phi_hat + t.pi_hat) +
-          t.beta_b * p_.mu_max * t.Phi;  // eq. (20)
+  t.beta_b = beta2_;  // b = r/I (times a known factor)
+  if constexpr (kBounds) {
+    t.Pi = Pi0 + std::abs(p0) * beta2m_ + std::abs(p1) * beta1m_ + std::abs(p2) * beta1m_ + std::abs(p3) * beta4m_ +
+           std::abs(p4) * beta2m_;
+    t.Phi = std::abs(phi_uncertain) * beta4m_;
+    t.K20 = t.beta_b * t.Pi + beta2m_ * std::abs(st_.mu_hat * t.phi_hat + t.pi_hat) + beta2_mu_max_ * t.Phi;  // eq. (20)
+  }
   return t;
+}
+
+SmcTerms AdaptiveSmc::terms(const WheelMeasurement& m, Phase phase, double s_d) const {
+  return compute_terms<true>(m, phase, s_d);
 }
 
 WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
@@ -125,7 +146,7 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
 
   const double vstar = std::max(m.v, m.wheel_speed);
   Phase phase = Phase::Inactive;
-  const bool in_window = (!p_.active_from || m.t >= *p_.active_from) && (!p_.active_until || m.t < *p_.active_until);
+  const bool in_window = m.t >= window_from_ && m.t < window_until_;  // -inf / +inf where unset
   if (in_window && vstar >= p_.min_speed) {
     if (p_.slip_ref_braking && m.brake_demand > p_.auto_threshold) {
       phase = Phase::Braking;
@@ -168,7 +189,7 @@ WheelCommand AdaptiveSmc::update(const WheelMeasurement& m, double dt) {
     }
   }
 
-  const SmcTerms t = terms(m, phase, s_d);
+  const SmcTerms t = need_bounds_ ? compute_terms<true>(m, phase, s_d) : compute_terms<false>(m, phase, s_d);
   const double K = p_.K ? *p_.K : t.K20;
   // The layer: fixed, or widened by the sensor ring's edge period travel / v*, which adds to
   // the loop's delay tau: K tau / width stays at the delay margin pi / 2 of the first-order

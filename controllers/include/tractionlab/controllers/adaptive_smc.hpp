@@ -187,6 +187,20 @@ class AdaptiveSmc final : public WheelController {
   WheelModel hat_;  ///< p_.model scaled by (1 + model_error)
   double beta_ = 1.0;  ///< each parameter lies in [p_hat / beta, p_hat beta]
   double beta3_ = 1.0, beta4_ = 1.0;  ///< std::pow(beta, 3), std::pow(beta, 4), once
+  // Per-run constants of terms(), each the same double the expression gives every tick:
+  double beta2_ = 1.0;                     ///< beta * beta
+  double beta1m_ = 0.0, beta2m_ = 0.0;     ///< beta - 1, beta * beta - 1
+  double beta3m_ = 0.0, beta4m_ = 0.0;     ///< beta3_ - 1, beta4_ - 1
+  double beta2_mu_max_ = 0.0;              ///< (beta * beta) * mu_max
+  double torque_scale_ = 1.0;              ///< 1 + model_error
+  double fz_hat_ = 0.0;                    ///< M_hat g, N
+  double r2_over_i_ = 0.0, r_over_i_ = 0.0;  ///< r_hat^2 / I_hat, r_hat / I_hat
+  double fw_over_i_ = 0.0;                 ///< f_w_hat / I_hat
+  double neg_c1_g_ = 0.0;                  ///< -c1_hat * g
+  double window_from_ = 0.0, window_until_ = 0.0;  ///< active_from / active_until, -inf / +inf if unset
+  bool need_bounds_ = true;  ///< update() reads Pi or K20 (K auto or lambda_d set)
+  template <bool kBounds>
+  SmcTerms compute_terms(const WheelMeasurement& m, Phase phase, double s_d) const;
   double filter_dt_ = -1.0, filter_a_ = 0.0;  ///< the low-pass gain for the last tick length
   AdaptiveSmcState st_;
 };
