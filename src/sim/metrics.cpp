@@ -37,119 +37,76 @@ MetricAccumulator::MetricAccumulator(double stop_speed, double slip_band, double
       w_(static_cast<std::size_t>(n_wheels)),
       win_from_(window_from),
       win_to_(window_to),
-      rest_settle_(rest_settle) {
-  // The thresholds add() compares against, computed once: the same doubles it computed every
-  // step before (x86-64 without FMA contracts none of them). A threshold that no longer applies
-  // (no window, edge already taken, crossing found, stopped) is NaN: every comparison with it is
-  // false, so one comparison replaces the "has it happened yet" tests.
-  win_from_at_ = win_from_ ? *win_from_ - 1e-12 : kNever;
-  win_to_at_ = win_to_ ? *win_to_ - 1e-12 : kNever;
-  moving_above_ = stop_speed_;
-}
+      rest_settle_(rest_settle) {}
 
 void MetricAccumulator::add(const MetricSample& s) {
-  // Locals: the stores below into *this could alias s for the compiler, so each s.x would be
-  // reloaded after every store.
-  const double t = s.t, dt = s.dt, v = s.v, x = s.x, y = s.y, yaw = s.yaw;
-  final_t_ = t;
-  final_v_ = v;
-  final_x_ = x;
-  final_yaw_ = yaw;
-  final_y_ = y;
+  final_t_ = s.t;
+  final_v_ = s.v;
+  final_x_ = s.x;
+  final_yaw_ = s.yaw;
+  final_y_ = s.y;
   if (std::isfinite(s.path_error)) {
     has_path_ = true;
     path_dev_ = std::max(path_dev_, std::abs(s.path_error));
   }
-  if (t >= win_from_at_) {  // the window's start, first step at or after it
-    win_v0_ = v;
-    win_from_at_ = kNever;
-  }
-  if (t >= win_to_at_) {
-    win_v1_ = v;
-    win_to_at_ = kNever;
-  }
-  const std::size_t n_samples = s.wheels.size();
-  const WheelSample* const wheels = s.wheels.data();
-  if (n_samples != 0) mu_est_ = wheels[0].mu_est;
+  if (win_from_ && !win_v0_ && s.t >= *win_from_ - 1e-12) win_v0_ = s.v;
+  if (win_to_ && !win_v1_ && s.t >= *win_to_ - 1e-12) win_v1_ = s.v;
+  if (!s.wheels.empty()) mu_est_ = s.wheels[0].mu_est;
   if (!braking_started_ && s.braking) {
     braking_started_ = true;
-    braking_live_ = true;
-    brake_t0_ = have_prev_ ? prev_t_ : t - dt;
-    brake_x0_ = have_prev_ ? prev_x_ : x;
-    brake_v0_ = have_prev_ ? prev_v_ : v;
-    brake_y0_ = have_prev_ ? prev_y_ : y;
-    brake_yaw0_ = have_prev_ ? prev_yaw_ : yaw;
-    v80_ = 0.8 * brake_v0_;
-    v10_ = 0.1 * brake_v0_;
+    brake_t0_ = have_prev_ ? prev_t_ : s.t - s.dt;
+    brake_x0_ = have_prev_ ? prev_x_ : s.x;
+    brake_v0_ = have_prev_ ? prev_v_ : s.v;
+    brake_y0_ = have_prev_ ? prev_y_ : s.y;
+    brake_yaw0_ = have_prev_ ? prev_yaw_ : s.yaw;
   }
-  // braking_live_: braking started and no stop yet.
-  if (braking_live_ && have_prev_) {
-    const double pv = prev_v_, pt = prev_t_, px = prev_x_;
-    // level: NaN once the crossing is found, so the test is false from then on.
-    auto crossing_t = [&](double& level, std::optional<double>& at) {
-      if (pv > level && v <= level) {
-        at = pt + (t - pt) * (pv - level) / (pv - v);
-        level = kNever;
-      }
-    };
-    auto crossing_x = [&](double& level, std::optional<double>& at) {
-      if (pv > level && v <= level) {
-        at = px + (x - px) * (pv - level) / (pv - v);
-        level = kNever;
-      }
-    };
-    crossing_x(v80_, x80_);
-    crossing_x(v10_, x10_);
-    crossing_t(v45_, t45_);
-    crossing_t(v15_, t15_);
-    peak_decel_ = std::max(peak_decel_, -(v - pv) / dt);
-    max_heading_change_ = std::max(max_heading_change_, std::abs(yaw - brake_yaw0_));
-    max_lateral_dev_ = std::max(max_lateral_dev_, std::abs(y - brake_y0_));
-    if (v < stop_speed_) {
-      stop_time_ = t;
-      stop_x_ = x;
-      stop_v_ = v;
-      braking_live_ = false;
-      moving_above_ = kNever;       // moving: |v| > stop speed and no stop yet
-      rest_from_ = t + rest_settle_;  // == *stop_time_ + rest_settle_
+  auto crossing_t = [&](double level, std::optional<double>& at) {
+    if (!at && prev_v_ > level && s.v <= level) at = prev_t_ + (s.t - prev_t_) * (prev_v_ - level) / (prev_v_ - s.v);
+  };
+  auto crossing_x = [&](double level, std::optional<double>& at) {
+    if (!at && prev_v_ > level && s.v <= level) at = prev_x_ + (s.x - prev_x_) * (prev_v_ - level) / (prev_v_ - s.v);
+  };
+  if (braking_started_ && have_prev_ && !stop_time_) {
+    crossing_x(0.8 * brake_v0_, x80_);
+    crossing_x(0.1 * brake_v0_, x10_);
+    crossing_t(45.0 / 3.6, t45_);
+    crossing_t(15.0 / 3.6, t15_);
+    peak_decel_ = std::max(peak_decel_, -(s.v - prev_v_) / s.dt);
+    max_heading_change_ = std::max(max_heading_change_, std::abs(s.yaw - brake_yaw0_));
+    max_lateral_dev_ = std::max(max_lateral_dev_, std::abs(s.y - brake_y0_));
+    if (s.v < stop_speed_) {
+      stop_time_ = s.t;
+      stop_x_ = s.x;
+      stop_v_ = s.v;
     }
   }
-  const bool moving = std::abs(v) > moving_above_;
-  const bool in_rest = t >= rest_from_;  // stopped, and rest_settle_ after the stop
+  const bool moving = std::abs(s.v) > stop_speed_ && !stop_time_;
   if (moving) peak_yaw_rate_ = std::max(peak_yaw_rate_, std::abs(s.yaw_rate));
   bool any_active = false;
-  const std::size_t n = std::min(n_samples, w_.size());
-  Wheel* const wd = w_.data();
-  const double lock_below = 0.05 * v;
-  const double settle = settle_time_ + 1e-12, band = slip_band_;
-  double drift = max_drift_;
-  for (std::size_t i = 0; i < n; ++i) {
-    const WheelSample& ws = wheels[i];
-    Wheel& w = wd[i];
-    const double slip = ws.slip;
-    const bool active = ws.active;
-    drift = std::max(drift, ws.joint_drift);
+  for (std::size_t i = 0; i < s.wheels.size() && i < w_.size(); ++i) {
+    const WheelSample& ws = s.wheels[i];
+    Wheel& w = w_[i];
     if (moving) {
-      const bool locked = ws.wheel_speed < lock_below;
-      if (locked) w.lock_time += dt;
-      if (locked && active) w.lock_time_active += dt;
-      max_slip_ = any_slip_ ? std::max(max_slip_, slip) : slip;
-      min_slip_ = any_slip_ ? std::min(min_slip_, slip) : slip;
+      const bool locked = ws.wheel_speed < 0.05 * s.v;
+      if (locked) w.lock_time += s.dt;
+      if (locked && ws.active) w.lock_time_active += s.dt;
+      max_slip_ = any_slip_ ? std::max(max_slip_, ws.slip) : ws.slip;
+      min_slip_ = any_slip_ ? std::min(min_slip_, ws.slip) : ws.slip;
       any_slip_ = true;
     }
-    if (active) {
+    if (ws.active) {
       any_active = true;
-      if (!w.was_active) w.active_since = t - dt;
-      const double e = slip - ws.slip_ref;
-      err2_sum_ += e * e * dt;
-      err_time_ += dt;
-      if (t - w.active_since > settle) {
-        band_total_ += dt;
-        if (std::abs(e) <= band) band_time_ += dt;
+      if (!w.was_active) w.active_since = s.t - s.dt;
+      const double e = ws.slip - ws.slip_ref;
+      err2_sum_ += e * e * s.dt;
+      err_time_ += s.dt;
+      if (s.t - w.active_since > settle_time_ + 1e-12) {
+        band_total_ += s.dt;
+        if (std::abs(e) <= slip_band_) band_time_ += s.dt;
       }
     }
-    w.was_active = active;
-    if (in_rest) {
+    w.was_active = ws.active;
+    if (stop_time_ && s.t >= *stop_time_ + rest_settle_) {
       w.rest_max_speed = std::max(w.rest_max_speed, std::abs(ws.wheel_speed));
       const int sg = ws.fx > kFxChatter ? 1 : (ws.fx < -kFxChatter ? -1 : 0);
       if (sg != 0) {
@@ -158,9 +115,7 @@ void MetricAccumulator::add(const MetricSample& s) {
       }
     }
   }
-  for (std::size_t i = n; i < n_samples; ++i) drift = std::max(drift, wheels[i].joint_drift);
-  max_drift_ = drift;
-  if (any_active) active_time_ += dt;
+  if (any_active) active_time_ += s.dt;
   if (s.has_v_ref) {
     has_v_ref_ = true;
     if (s.v_forward > kVrefMinSpeed) {
@@ -168,31 +123,32 @@ void MetricAccumulator::add(const MetricSample& s) {
       const double rel = std::abs(e) / s.v_forward;
       vref_max_rel_ = std::max(vref_max_rel_, rel);
       vref_max_abs_ = std::max(vref_max_abs_, std::abs(e));
-      vref_err2_ += rel * rel * dt;
-      vref_time_ += dt;
+      vref_err2_ += rel * rel * s.dt;
+      vref_time_ += s.dt;
     }
   }
-  if (in_rest) {
+  for (const WheelSample& ws : s.wheels) max_drift_ = std::max(max_drift_, ws.joint_drift);
+  if (stop_time_ && s.t >= *stop_time_ + rest_settle_) {
     // Creep is the car moving over the road: each hub's horizontal displacement from where
     // it was at the start of the window. Not the body's centre of mass: after a braked stop
     // the car's body pitches back on its springs (the dive releasing) and its centre of mass
     // moves back by about its height over the pitch centre times the pitch change
     // (docs/metrics.md, "Rest"), while the wheels stay where they are.
     if (!rest_seen_) {
-      rest_hub0_.resize(n_samples);
-      for (std::size_t i = 0; i < n_samples; ++i) rest_hub0_[i] = {wheels[i].hub_x, wheels[i].hub_y};
+      rest_hub0_.resize(s.wheels.size());
+      for (std::size_t i = 0; i < s.wheels.size(); ++i) rest_hub0_[i] = {s.wheels[i].hub_x, s.wheels[i].hub_y};
     }
     rest_seen_ = true;
-    rest_max_speed_ = std::max(rest_max_speed_, std::abs(v));
-    for (std::size_t i = 0; i < n_samples && i < rest_hub0_.size(); ++i)
-      rest_creep_ = std::max(rest_creep_, std::hypot(wheels[i].hub_x - rest_hub0_[i][0],
-                                                     wheels[i].hub_y - rest_hub0_[i][1]));
+    rest_max_speed_ = std::max(rest_max_speed_, std::abs(s.v));
+    for (std::size_t i = 0; i < s.wheels.size() && i < rest_hub0_.size(); ++i)
+      rest_creep_ = std::max(rest_creep_, std::hypot(s.wheels[i].hub_x - rest_hub0_[i][0],
+                                                     s.wheels[i].hub_y - rest_hub0_[i][1]));
   }
-  prev_v_ = v;
-  prev_x_ = x;
-  prev_t_ = t;
-  prev_y_ = y;
-  prev_yaw_ = yaw;
+  prev_v_ = s.v;
+  prev_x_ = s.x;
+  prev_t_ = s.t;
+  prev_y_ = s.y;
+  prev_yaw_ = s.yaw;
   have_prev_ = true;
 }
 

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <array>
-#include <limits>
 #include <map>
 #include <optional>
 #include <span>
@@ -107,15 +106,6 @@ class MetricAccumulator {
   double rest_settle_ = 0.5;  // s after the stop before the at-rest metrics start
   bool has_v_ref_ = false;
   double vref_max_rel_ = 0.0, vref_max_abs_ = 0.0, vref_err2_ = 0.0, vref_time_ = 0.0;
-  // Thresholds add() compares against, computed once (the same doubles it computed every step
-  // before); kNever (NaN: every comparison false) once one no longer applies.
-  static constexpr double kNever = std::numeric_limits<double>::quiet_NaN();
-  double win_from_at_ = kNever, win_to_at_ = kNever;  // *win_from_ - 1e-12, *win_to_ - 1e-12 until taken
-  double v80_ = kNever, v10_ = kNever;                // 0.8 brake_v0_, 0.1 brake_v0_ until crossed (MFDD)
-  double v45_ = 45.0 / 3.6, v15_ = 15.0 / 3.6;        // m/s, until crossed (ECE R13-H z)
-  double moving_above_ = 0.0;                         // stop_speed_ until the stop
-  double rest_from_ = kNever;                         // *stop_time_ + rest_settle_ once stopped
-  bool braking_live_ = false;                         // braking started, no stop yet
 };
 
 }  // namespace tl
