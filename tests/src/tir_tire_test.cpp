@@ -5,7 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
+#include <bit>
 #include <memory>
 #include <cstdio>
 #include <unistd.h>
@@ -21,6 +21,9 @@
 
 namespace tl {
 namespace {
+
+// A double's bits, for the bit-for-bit comparisons.
+std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
 const std::string kTir = std::string(TL_SOURCE_DIR) + "/scenarios/tires/MagicFormula61_Parameters.tir";
 
@@ -135,11 +138,6 @@ TEST(TirTire, QuarterCarMemoIsTheUnmemoisedForceBitForBit) {
   other->p.PKX1 *= 1.1;
   other->p.PDX1 *= 0.95;
   const std::shared_ptr<const tire::TirFile> files[2] = {p.tir, other};
-  auto bits = [](double x) {
-    std::uint64_t u = 0;
-    std::memcpy(&u, &x, sizeof u);
-    return u;
-  };
   ContactState carried, fresh;
   tire::MfLoadMemo memo;
   std::uint64_t lcg = 12345;

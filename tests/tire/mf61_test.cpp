@@ -12,7 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
+#include <bit>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -21,6 +21,9 @@
 #include <vector>
 
 namespace {
+
+// A double's bits, for the bit-for-bit comparisons.
+std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
 using tl::tire::evaluate;
 using tl::tire::MfInput;
@@ -541,11 +544,6 @@ TEST(Mf61Identities, FiniteOnHostilePoints) {
 TEST(Mf61Longitudinal, IsEvaluatesLongitudinalOutputBitForBit) {
   const std::string text = with_value(slurp(kData), "FITTYP", "6");
   const TirFile mf52 = parse_tir(text, "mf52.tir");
-  auto bits = [](double x) {
-    std::uint64_t u = 0;
-    std::memcpy(&u, &x, sizeof u);
-    return u;
-  };
   int n = 0;
   for (const TirFile* t : {&sample(), &mf52})
     for (RoadFriction rf : {RoadFriction::ScalingFactors, RoadFriction::SimilarityLinear, RoadFriction::SimilarityPacejka})
@@ -580,11 +578,6 @@ TEST(Mf61Longitudinal, MemoGivesTheSameBits) {
   // LMUV: lambda*_mu depends on the slip speed, so the point is not memoised there.
   const TirFile lmuv = parse_tir(with_line(slurp(kData), "SCALING_COEFFICIENTS", "LMUV = 0.4"), "lmuv.tir");
   ASSERT_EQ(lmuv.p.LMUV, 0.4);
-  auto bits = [](double x) {
-    std::uint64_t u = 0;
-    std::memcpy(&u, &x, sizeof u);
-    return u;
-  };
   tl::tire::MfLoadMemo memo;
   int n = 0;
   for (const TirFile* t : {&sample(), &mf52, &lmuv, &sample()})
@@ -618,11 +611,6 @@ TEST(Mf61Longitudinal, MemoFollowsEveryInputChange) {
   const std::string text = with_value(slurp(kData), "FITTYP", "6");
   const TirFile mf52 = parse_tir(text, "mf52.tir");
   const TirFile* files[] = {&sample(), &mf52};
-  auto bits = [](double x) {
-    std::uint64_t u = 0;
-    std::memcpy(&u, &x, sizeof u);
-    return u;
-  };
   std::uint64_t lcg = 987654321;
   auto pick = [&lcg](int n) {
     lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
@@ -673,11 +661,6 @@ TEST(Mf61Longitudinal, MemoFollowsEveryInputChange) {
 TEST(Mf61Longitudinal, CombinedFactorAtZeroSlipAngleIsExactlyOne) {
   const TirFile& t = sample();
   const tl::tire::MfParams& p = t.p;
-  auto bits = [](double x) {
-    std::uint64_t u = 0;
-    std::memcpy(&u, &x, sizeof u);
-    return u;
-  };
   int n = 0;
   for (double fz : {300.0, 4000.0, 6749.280000000001, 9000.0, 17000.0})
     for (double kappa : {-1.0, -0.3, -0.05, -1e-9, 0.0, 1e-9, 0.02, 0.15, 1.0})
